@@ -1,0 +1,116 @@
+//! What a render is asked for and what it gives back.
+
+use crate::error::{check_range, Error, Result};
+use crate::link::Polyline;
+use crate::scan::IdImage;
+use crate::style::Rgb;
+
+/// Milliseconds spent in each stage of one frame.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Timings {
+    pub important_edges: f64,
+    pub reference: f64,
+    pub reference_readback: f64,
+    pub scan: f64,
+    pub trace: f64,
+    pub link: f64,
+    pub strips: f64,
+    pub colour: f64,
+    pub strokes: f64,
+    pub final_readback: f64,
+    pub total: f64,
+}
+
+impl Timings {
+    /// Stage names and values in pipeline order.
+    pub fn stages(&self) -> [(&'static str, f64); 11] {
+        [
+            ("important_edges", self.important_edges),
+            ("reference", self.reference),
+            ("reference_readback", self.reference_readback),
+            ("scan", self.scan),
+            ("trace", self.trace),
+            ("link", self.link),
+            ("strips", self.strips),
+            ("colour", self.colour),
+            ("strokes", self.strokes),
+            ("final_readback", self.final_readback),
+            ("total", self.total),
+        ]
+    }
+}
+
+/// Largest output side accepted before the device's own limit is consulted.
+pub const MAX_IMAGE_SIDE: u32 = 16384;
+
+/// Renderer settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RenderOptions {
+    pub width: u32,
+    pub height: u32,
+    /// Reference (id) image size relative to the output, in [0.25, 2].
+    pub reference_scale: f32,
+    /// Draw the procedural washi paper under everything.
+    pub paper: bool,
+    /// Background colour where there is no paper.
+    pub background: Rgb,
+    /// Constant depth bias pushing meshes away in the reference pass (against z-fighting).
+    pub depth_bias: i32,
+    /// Slope-scaled part of that bias.
+    pub depth_bias_slope: f32,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        Self {
+            width: 1280,
+            height: 720,
+            reference_scale: 1.0,
+            paper: true,
+            background: [0.96, 0.93, 0.86],
+            depth_bias: 8,
+            depth_bias_slope: 1.5,
+        }
+    }
+}
+
+impl RenderOptions {
+    /// Checks sizes and numbers (the device's texture limit is checked by the renderer).
+    pub fn validate(&self) -> Result<()> {
+        for (name, v) in [("width", self.width), ("height", self.height)] {
+            if v == 0 || v > MAX_IMAGE_SIDE {
+                return Err(Error::param(
+                    name,
+                    v,
+                    format!("1 to {MAX_IMAGE_SIDE} pixels"),
+                ));
+            }
+        }
+        check_range("reference_scale", self.reference_scale, 0.25, 2.0)?;
+        check_range("depth_bias_slope", self.depth_bias_slope, 0.0, 100.0)?;
+        for c in self.background {
+            check_range("background", c, 0.0, 1.0)?;
+        }
+        Ok(())
+    }
+
+    /// The reference image's size: the output scaled by `reference_scale`, at least 1 pixel.
+    pub fn reference_size(&self) -> (u32, u32) {
+        let scale = |v: u32| ((v as f32 * self.reference_scale).round() as u32).max(1);
+        (scale(self.width), scale(self.height))
+    }
+}
+
+/// One rendered frame.
+#[derive(Debug, Clone)]
+pub struct Frame {
+    pub width: u32,
+    pub height: u32,
+    /// RGBA8, row-major, top row first.
+    pub image: Vec<u8>,
+    /// The reference id image, when asked for.
+    pub ids: Option<IdImage>,
+    /// The drawn polylines in output pixels.
+    pub polylines: Vec<Polyline>,
+    pub timings: Timings,
+}

@@ -1,0 +1,17 @@
+//! ukiyoe-core: ukiyo-e woodblock-print rendering of triangle meshes, after Brown &
+//! Arandjelović (2020). Modules follow the pipeline: mesh → important edges → reference →
+//! scan → trace → link → strips → passes.
+
+pub mod camera;
+pub mod edges;
+pub mod error;
+pub mod frame;
+pub mod important;
+pub mod link;
+pub mod mesh;
+pub mod params;
+pub mod scan;
+pub mod scene;
+pub mod style;
+
+pub use error::{Error, Result};

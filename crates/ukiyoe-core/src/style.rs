@@ -1,0 +1,247 @@
+//! How an object looks: its colour block (fill) and its keyblock lines (ink and brush).
+
+use std::sync::Arc;
+
+use crate::error::{check_range, Error, Result};
+use crate::params::LineParams;
+
+/// An sRGB colour with components in `[0, 1]`.
+pub type Rgb = [f32; 3];
+
+fn check_rgb(name: &'static str, c: Rgb) -> Result<()> {
+    for v in c {
+        check_range(name, v, 0.0, 1.0)?;
+    }
+    Ok(())
+}
+
+/// An RGBA8 image supplied by the user (a pattern or a brush).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Image {
+    pub width: u32,
+    pub height: u32,
+    /// Row-major, top row first, 4 bytes a pixel.
+    pub rgba: Arc<Vec<u8>>,
+}
+
+impl Image {
+    /// Checks the size and that the data holds exactly width × height RGBA pixels.
+    pub fn new(width: u32, height: u32, rgba: Vec<u8>) -> Result<Self> {
+        if width == 0 || height == 0 || width > 8192 || height > 8192 {
+            return Err(Error::param(
+                "image size",
+                format!("{width}x{height}"),
+                "1 to 8192 pixels on each side",
+            ));
+        }
+        let expected = width as usize * height as usize * 4;
+        if rgba.len() != expected {
+            return Err(Error::param(
+                "image data",
+                format!("{} bytes", rgba.len()),
+                format!("{expected} bytes ({width}x{height} RGBA8)"),
+            ));
+        }
+        Ok(Self {
+            width,
+            height,
+            rgba: Arc::new(rgba),
+        })
+    }
+}
+
+/// Print-like noise over a fill, looked up in screen space (eq. 6, 7).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Noise {
+    /// 0 = none, 1 = strong.
+    pub strength: f32,
+    /// Size of the noise grain relative to the default.
+    pub scale: f32,
+}
+
+impl Default for Noise {
+    fn default() -> Self {
+        Self {
+            strength: 0.35,
+            scale: 1.0,
+        }
+    }
+}
+
+/// Built-in procedural Japanese patterns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BuiltinPattern {
+    /// Overlapping wave arcs.
+    Seigaiha,
+    /// Hemp-leaf star lattice.
+    Asanoha,
+    /// Chequerboard.
+    Ichimatsu,
+}
+
+impl BuiltinPattern {
+    pub const ALL: [BuiltinPattern; 3] = [Self::Seigaiha, Self::Asanoha, Self::Ichimatsu];
+
+    /// The lower-case name used in Python and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Seigaiha => "seigaiha",
+            Self::Asanoha => "asanoha",
+            Self::Ichimatsu => "ichimatsu",
+        }
+    }
+
+    /// Looks a pattern up by [`BuiltinPattern::name`].
+    pub fn from_name(name: &str) -> Result<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|p| p.name() == name)
+            .ok_or_else(|| Error::param("pattern", name, "one of seigaiha, asanoha, ichimatsu"))
+    }
+}
+
+/// Where a pattern fill's motif comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PatternSource {
+    Builtin(BuiltinPattern),
+    Image(Image),
+}
+
+/// Interpolation of the coherent Bokashi 2 shading.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shading {
+    /// Per vertex.
+    Gouraud,
+    /// Per fragment.
+    Phong,
+}
+
+/// The colour block of an object.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Fill {
+    /// Pseudo-uniform colour: flat colour with screen-space noise.
+    Flat,
+    /// A motif in `ink` over the object colour, tiled in screen space like the noise.
+    Pattern {
+        source: PatternSource,
+        ink: Rgb,
+        /// Motif size relative to the default tile.
+        scale: f32,
+    },
+    /// Bokashi 1: a linear screen-space gradation towards the light (eq. 8, 9), from the object
+    /// colour on the lit side to `shade` on the far side.
+    Bokashi1 {
+        shade: Rgb,
+        /// s_mod in eq. 8: how far the light strength moves the gradation point.
+        strength_mod: f32,
+        /// o in eq. 8: offset of the gradation point along the light direction (object radii).
+        offset: f32,
+        /// Width of the gradation in object radii (smaller = sharper).
+        rate: f32,
+        /// m_base in eq. 9: how much the view direction moves the gradation point.
+        view_mod: f32,
+    },
+    /// Bokashi 2: coherent shading with sphere normals (eq. 10), from `shade` (unlit) to the
+    /// object colour (lit).
+    Bokashi2 { shading: Shading, shade: Rgb },
+}
+
+impl Fill {
+    /// The default Bokashi 1 gradation.
+    pub fn bokashi1(shade: Rgb) -> Self {
+        Fill::Bokashi1 {
+            shade,
+            strength_mod: 0.02,
+            offset: 0.0,
+            rate: 1.0,
+            view_mod: 0.3,
+        }
+    }
+}
+
+/// An object's colour block: its colour, fill and noise.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ColourStyle {
+    pub colour: Rgb,
+    pub fill: Fill,
+    pub noise: Noise,
+}
+
+impl Default for ColourStyle {
+    fn default() -> Self {
+        Self {
+            colour: [0.17, 0.30, 0.49],
+            fill: Fill::Flat,
+            noise: Noise::default(),
+        }
+    }
+}
+
+impl ColourStyle {
+    /// Checks colours and numbers.
+    pub fn validate(&self) -> Result<()> {
+        check_rgb("colour", self.colour)?;
+        check_range("noise strength", self.noise.strength, 0.0, 1.0)?;
+        check_range("noise scale", self.noise.scale, 0.01, 100.0)?;
+        match &self.fill {
+            Fill::Flat => Ok(()),
+            Fill::Pattern { ink, scale, .. } => {
+                check_rgb("pattern ink", *ink)?;
+                check_range("pattern scale", *scale, 0.01, 100.0)
+            }
+            Fill::Bokashi1 {
+                shade,
+                strength_mod,
+                offset,
+                rate,
+                view_mod,
+            } => {
+                check_rgb("bokashi shade", *shade)?;
+                check_range("strength_mod", *strength_mod, -1e6, 1e6)?;
+                check_range("offset", *offset, -1e6, 1e6)?;
+                check_range("rate", *rate, 1e-3, 1e3)?;
+                check_range("view_mod", *view_mod, -1e3, 1e3)
+            }
+            Fill::Bokashi2 { shade, .. } => check_rgb("bokashi shade", *shade),
+        }
+    }
+}
+
+/// The brush texture drawn along strokes.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub enum Brush {
+    /// Procedural ink brush: tapered ends and dry-brush streaks.
+    #[default]
+    Ink,
+    /// A user image: u along the stroke, v across it; alpha is coverage.
+    Image(Image),
+}
+
+/// An object's keyblock: line parameters, ink colour and brush.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineStyle {
+    pub params: LineParams,
+    pub ink: Rgb,
+    pub brush: Brush,
+    /// False draws no lines for this object.
+    pub enabled: bool,
+}
+
+impl Default for LineStyle {
+    fn default() -> Self {
+        Self {
+            params: LineParams::default(),
+            ink: [0.08, 0.07, 0.07],
+            brush: Brush::Ink,
+            enabled: true,
+        }
+    }
+}
+
+impl LineStyle {
+    /// Checks parameters and colour.
+    pub fn validate(&self) -> Result<()> {
+        self.params.validate()?;
+        check_rgb("ink", self.ink)
+    }
+}
