@@ -1,0 +1,56 @@
+# One entry point for people and CI. Every target installs what it needs itself.
+VENV    ?= .venv
+PY      := $(VENV)/bin/python
+export PYO3_PYTHON := $(abspath $(PY))
+# Tests, benches and the wheel share one release build of wgpu.
+CARGO_FLAGS := --release
+
+SYSTEM_PACKAGES := mesa-vulkan-drivers libvulkan1 vulkan-tools xvfb xauth
+
+.PHONY: demo test system venv build check-rust test-rust test-python bench clean-venv
+
+demo: build
+	$(VENV)/bin/ukiyoe demo -o ukiyoe-demo.png
+	@echo "wrote ukiyoe-demo.png"
+
+test: build check-rust test-rust test-python
+
+# Mesa's lavapipe (software Vulkan) and Xvfb for the window tests, when missing.
+system:
+	@missing=$$(for p in $(SYSTEM_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+		echo "installing: $$missing"; \
+		SUDO=$$( [ "$$(id -u)" -eq 0 ] || echo sudo ); \
+		$$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	fi
+
+$(PY):
+	python3 -m venv $(VENV)
+	$(VENV)/bin/pip install -q --upgrade pip
+
+venv: $(PY)
+	$(VENV)/bin/pip install -q "maturin>=1.9,<2" numpy trimesh pillow imageio tqdm pytest ruff mypy
+
+build: system venv
+	$(VENV)/bin/maturin develop -q --release
+
+check-rust:
+	cargo fmt --all --check
+	cargo clippy $(CARGO_FLAGS) --workspace --all-targets -- -D warnings
+
+test-rust:
+	cargo test $(CARGO_FLAGS) --workspace
+
+test-python:
+	$(VENV)/bin/ruff check python tests examples
+	$(VENV)/bin/ruff format --check python tests examples
+	$(VENV)/bin/python -m mypy.stubtest ukiyoe._ukiyoe --allowlist tests/stubtest-allowlist.txt
+	$(VENV)/bin/python -m pytest -q
+
+bench: build
+	cargo bench -p ukiyoe-core --bench analysis
+	cargo run $(CARGO_FLAGS) -p ukiyoe-core --example bench_frame
+	$(VENV)/bin/ukiyoe bench
+
+clean-venv:
+	rm -rf $(VENV)
