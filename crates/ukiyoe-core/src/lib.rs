@@ -7,11 +7,14 @@ pub mod edges;
 pub mod error;
 pub mod frame;
 pub mod important;
+pub mod lines;
 pub mod link;
 pub mod mesh;
 pub mod params;
 pub mod scan;
 pub mod scene;
+pub mod strips;
 pub mod style;
+pub mod trace;
 
 pub use error::{Error, Result};

@@ -1,7 +1,13 @@
-//! Link: joining traced segments of edges that share a mesh vertex into polylines.
-//! (Contract written by the lead; the implementation is the analysis owner's.)
+//! Link (paper §2.1.3 and §2.1.5): joining traced segments of edges that share a mesh vertex
+//! into polylines, by a breadth-first search of each object's edge graph.
 
 use glam::Vec2;
+
+use crate::edges::EdgeGraph;
+use crate::important::ImportantEdges;
+use crate::params::LineParams;
+use crate::scan::VisibleEdges;
+use crate::trace::{Segment, TracedEdge, TracedEdges};
 
 /// A linked stroke path.
 #[derive(Debug, Clone, PartialEq)]
@@ -12,4 +18,844 @@ pub struct Polyline {
     pub points: Vec<Vec2>,
     /// Global ids (as in the id image) of the edges it covers, in order.
     pub edges: Vec<u32>,
+}
+
+/// How far and how sharply the linker may turn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinkParams {
+    /// Breadth-first depth of the search in the edge graph (1 = directly connected edges).
+    pub depth: u32,
+    /// Largest direction change between two linked edges, in projected pixel space.
+    pub max_angle_rad: f32,
+}
+
+impl From<&LineParams> for LinkParams {
+    fn from(p: &LineParams) -> Self {
+        Self {
+            depth: p.link_depth,
+            max_angle_rad: p.max_link_angle_rad(),
+        }
+    }
+}
+
+/// One object as the linker sees it.
+#[derive(Debug, Clone, Copy)]
+pub struct LinkObject<'a> {
+    /// Index of the object in the scene (copied into its polylines).
+    pub object: u32,
+    pub graph: &'a EdgeGraph,
+    /// The object's important edges for this view, by local edge id.
+    pub important: &'a ImportantEdges,
+    /// Global id of local edge `e` is `id_offset + e + 1`.
+    pub id_offset: u32,
+    pub params: LinkParams,
+}
+
+/// Links the traced segments of every visible edge into polylines (in reference pixels).
+///
+/// - Polylines are started from unused visible ids in ascending order; every edge is linked
+///   at most once, and every traced segment lands in exactly one polyline.
+/// - From a segment connected to an end vertex, the search walks the object's edge graph
+///   breadth-first up to `depth`, through important, unused, unvisited edges (visible or
+///   not, so edges lost at low resolution are stepped over). The first visible (traced, with
+///   segments), unused edge whose direction differs by less than `max_angle_rad` is the link;
+///   a visible edge that turns too sharply is not followed further.
+/// - Directions are compared in 2D, on the projected edges: strokes are drawn in the image,
+///   so an edge that bends only in depth still reads as a straight stroke.
+/// - Of the linked edge's segments (Figure 5): one at the shared vertex extends the polyline
+///   (joined straight across any skipped edges), and if it runs to the far end too, linking
+///   goes on from there; one only at the far end starts a new polyline linked onward from
+///   there; one at neither end is a polyline of its own.
+/// - A segment connected at both ends is extended both ways, so a long line or a closed loop
+///   is one polyline.
+///
+/// Links never cross objects: each search stays in one object's graph.
+pub fn link(
+    objects: &[LinkObject<'_>],
+    traced: &TracedEdges,
+    visible: &VisibleEdges,
+) -> Vec<Polyline> {
+    let mut linker = Linker::new(objects, traced, visible);
+    for &id in visible.ids() {
+        linker.start(id);
+    }
+    linker.out
+}
+
+/// Consecutive points closer than this (pixels) are one point.
+const SAME_POINT_PX: f32 = 1e-4;
+/// Directions shorter than this (pixels) have no angle to check.
+const NO_DIRECTION_PX: f32 = 1e-6;
+
+/// A polyline being grown, points in travel order.
+#[derive(Default)]
+struct Chain {
+    points: Vec<Vec2>,
+    edges: Vec<u32>,
+}
+
+impl Chain {
+    fn push(&mut self, p: Vec2) {
+        if self
+            .points
+            .last()
+            .is_none_or(|q| q.distance_squared(p) > SAME_POINT_PX * SAME_POINT_PX)
+        {
+            self.points.push(p);
+        }
+    }
+}
+
+/// A segment that reaches only the far end of a linked edge: a new polyline from there.
+#[derive(Clone, Copy)]
+struct Restart {
+    object: usize,
+    edge: u32,
+    vertex: u32,
+    direction: Vec2,
+    points: [Vec2; 2],
+    id: u32,
+}
+
+struct Linker<'a> {
+    objects: &'a [LinkObject<'a>],
+    /// Object indices by ascending id_offset, for the id → object lookup.
+    order: Vec<usize>,
+    traced: &'a TracedEdges,
+    visible: &'a VisibleEdges,
+    /// Bitset over global ids; only visible ids are ever used.
+    used: Vec<u64>,
+    /// Search stamps by local edge id, shared by all objects; a new stamp per search.
+    visited: Vec<u32>,
+    stamp: u32,
+    frontier: Vec<u32>,
+    next: Vec<u32>,
+    restarts: Vec<Restart>,
+    out: Vec<Polyline>,
+}
+
+impl<'a> Linker<'a> {
+    fn new(
+        objects: &'a [LinkObject<'a>],
+        traced: &'a TracedEdges,
+        visible: &'a VisibleEdges,
+    ) -> Self {
+        let mut order: Vec<usize> = (0..objects.len()).collect();
+        order.sort_by_key(|&i| (objects[i].id_offset, i));
+        let largest_visible = visible.ids().last().copied().unwrap_or(0);
+        let most_edges = objects.iter().map(|o| o.graph.len()).max().unwrap_or(0);
+        Self {
+            objects,
+            order,
+            traced,
+            visible,
+            used: vec![0; largest_visible as usize / 64 + 1],
+            visited: vec![0; most_edges],
+            stamp: 0,
+            frontier: Vec::new(),
+            next: Vec::new(),
+            restarts: Vec::new(),
+            out: Vec::new(),
+        }
+    }
+
+    fn is_used(&self, id: u32) -> bool {
+        self.used
+            .get((id >> 6) as usize)
+            .is_some_and(|w| (w >> (id & 63)) & 1 != 0)
+    }
+
+    fn set_used(&mut self, id: u32) {
+        if let Some(w) = self.used.get_mut((id >> 6) as usize) {
+            *w |= 1 << (id & 63);
+        }
+    }
+
+    /// The object holding global `id` and its local edge id.
+    fn object_of(&self, id: u32) -> Option<(usize, u32)> {
+        let objects = self.objects;
+        let after = self.order.partition_point(|&i| objects[i].id_offset < id);
+        let &i = self.order.get(after.checked_sub(1)?)?;
+        let local = id - objects[i].id_offset - 1;
+        ((local as usize) < objects[i].graph.len()).then_some((i, local))
+    }
+
+    /// The trace of a linkable edge: visible, unused and with at least one segment.
+    fn linkable(&self, id: u32) -> Option<TracedEdge<'a>> {
+        if !self.visible.contains(id) || self.is_used(id) {
+            return None;
+        }
+        let traced: &'a TracedEdges = self.traced;
+        traced.get(id).filter(|t| !t.segments.is_empty())
+    }
+
+    fn finish(&mut self, object: usize, chain: Chain) {
+        self.out.push(Polyline {
+            object: self.objects[object].object,
+            points: chain.points,
+            edges: chain.edges,
+        });
+    }
+
+    /// Starts polylines from the segments of visible edge `id`, if it is still unused.
+    fn start(&mut self, id: u32) {
+        let Some((object, local)) = self.object_of(id) else {
+            return;
+        };
+        let Some(traced) = self.linkable(id) else {
+            return;
+        };
+        if !self.objects[object].important.contains(local) {
+            return;
+        }
+        self.set_used(id);
+        let [v0, v1] = self.objects[object].graph.edges()[local as usize].v;
+        let direction = traced.edge.p[1] - traced.edge.p[0];
+        for seg in traced.segments {
+            let Segment { p: [a, b], touches } = *seg;
+            let mut chain = Chain {
+                points: vec![a, b],
+                edges: vec![id],
+            };
+            match touches {
+                [true, true] => {
+                    self.follow(object, local, v1, direction, &mut chain);
+                    let mut back = Chain::default();
+                    self.follow(object, local, v0, -direction, &mut back);
+                    if !back.edges.is_empty() {
+                        back.points.reverse();
+                        back.edges.reverse();
+                        for p in chain.points {
+                            back.push(p);
+                        }
+                        back.edges.extend(chain.edges);
+                        chain = back;
+                    }
+                }
+                [false, true] => self.follow(object, local, v1, direction, &mut chain),
+                [true, false] => {
+                    chain.points.reverse();
+                    self.follow(object, local, v0, -direction, &mut chain);
+                }
+                [false, false] => {}
+            }
+            self.finish(object, chain);
+        }
+        let mut i = 0;
+        while i < self.restarts.len() {
+            let r = self.restarts[i];
+            let mut chain = Chain {
+                points: r.points.to_vec(),
+                edges: vec![r.id],
+            };
+            self.follow(r.object, r.edge, r.vertex, r.direction, &mut chain);
+            self.finish(r.object, chain);
+            i += 1;
+        }
+        self.restarts.clear();
+    }
+
+    /// Grows `chain`, which ends at `vertex` of local `edge` travelling along `direction`,
+    /// for as long as linked edges are fully visible.
+    fn follow(
+        &mut self,
+        object: usize,
+        mut edge: u32,
+        mut vertex: u32,
+        mut direction: Vec2,
+        chain: &mut Chain,
+    ) {
+        let o = self.objects[object];
+        while let Some((local, near)) = self.search(object, edge, vertex, direction) {
+            let id = o.id_offset + local + 1;
+            let Some(traced) = self.linkable(id) else {
+                return;
+            };
+            self.set_used(id);
+            let ends = o.graph.edges()[local as usize].v;
+            let (n, f) = if ends[0] == near { (0, 1) } else { (1, 0) };
+            let along = traced.edge.p[f] - traced.edge.p[n];
+            let mut goes_on = false;
+            let count = traced.segments.len();
+            for k in 0..count {
+                // Segments in travel order, from the near end outwards.
+                let seg = &traced.segments[if n == 0 { k } else { count - 1 - k }];
+                let (a, b) = (seg.p[n], seg.p[f]);
+                if seg.touches[n] {
+                    chain.push(a);
+                    chain.push(b);
+                    chain.edges.push(id);
+                    goes_on = seg.touches[f];
+                } else if seg.touches[f] {
+                    self.restarts.push(Restart {
+                        object,
+                        edge: local,
+                        vertex: ends[f],
+                        direction: along,
+                        points: [a, b],
+                        id,
+                    });
+                } else {
+                    self.finish(
+                        object,
+                        Chain {
+                            points: vec![a, b],
+                            edges: vec![id],
+                        },
+                    );
+                }
+            }
+            if !goes_on {
+                return;
+            }
+            edge = local;
+            vertex = ends[f];
+            if along.length() > NO_DIRECTION_PX {
+                direction = along;
+            }
+        }
+    }
+
+    /// Breadth-first search from `vertex` (reached along local `edge`, travelling along
+    /// `direction`) for the link: the local edge id and its end vertex the search reached.
+    fn search(
+        &mut self,
+        object: usize,
+        edge: u32,
+        vertex: u32,
+        direction: Vec2,
+    ) -> Option<(u32, u32)> {
+        let o = self.objects[object];
+        let edges = o.graph.edges();
+        if o.params.depth == 0 || edge as usize >= edges.len() {
+            return None;
+        }
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.visited.fill(0);
+            self.stamp = 1;
+        }
+        let stamp = self.stamp;
+        self.visited[edge as usize] = stamp;
+        let cos_max = o.params.max_angle_rad.cos();
+        let mut frontier = std::mem::take(&mut self.frontier);
+        let mut next = std::mem::take(&mut self.next);
+        frontier.clear();
+        frontier.push(vertex);
+        let mut found = None;
+        'depth: for _ in 0..o.params.depth {
+            next.clear();
+            for &u in &frontier {
+                for &x in o.graph.vertex_edges(u) {
+                    if self.visited[x as usize] == stamp || !o.important.contains(x) {
+                        continue;
+                    }
+                    let Some(id) = o.id_offset.checked_add(x + 1) else {
+                        continue;
+                    };
+                    if self.is_used(id) {
+                        continue;
+                    }
+                    self.visited[x as usize] = stamp;
+                    let ends = edges[x as usize].v;
+                    let far = if ends[0] == u { ends[1] } else { ends[0] };
+                    if let Some(t) = self.linkable(id) {
+                        let (n, f) = if ends[0] == u { (0, 1) } else { (1, 0) };
+                        if turn_below(direction, t.edge.p[f] - t.edge.p[n], cos_max) {
+                            found = Some((x, u));
+                            break 'depth;
+                        }
+                        // Too sharp a turn: this branch goes no deeper.
+                        continue;
+                    }
+                    next.push(far);
+                }
+            }
+            if next.is_empty() {
+                break;
+            }
+            std::mem::swap(&mut frontier, &mut next);
+        }
+        self.frontier = frontier;
+        self.next = next;
+        found
+    }
+}
+
+/// Whether the angle between `a` and `b` is below the angle whose cosine is `cos_max`;
+/// true when either has no direction.
+fn turn_below(a: Vec2, b: Vec2, cos_max: f32) -> bool {
+    let (la, lb) = (a.length(), b.length());
+    if la <= NO_DIRECTION_PX || lb <= NO_DIRECTION_PX {
+        return true;
+    }
+    a.dot(b) / (la * lb) > cos_max
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::camera::ProjectedEdge;
+    use crate::mesh::Mesh;
+    use crate::scan::{scan, IdImage};
+    use crate::trace::testing::paint_line;
+    use crate::trace::TraceParams;
+
+    const W: u32 = 48;
+    const H: u32 = 32;
+    const TRACE: TraceParams = TraceParams {
+        search_width_px: 1,
+        max_misses: 2,
+    };
+
+    fn params(depth: u32, max_angle_deg: f32) -> LinkParams {
+        LinkParams {
+            depth,
+            max_angle_rad: max_angle_deg.to_radians(),
+        }
+    }
+
+    /// Objects lying in the image plane: vertex (x, y) projects to pixel (x, y).
+    struct Scenario {
+        objects: Vec<(Mesh, ImportantEdges)>,
+        ids: Vec<u32>,
+    }
+
+    impl Scenario {
+        fn new() -> Self {
+            Self {
+                objects: Vec::new(),
+                ids: vec![0; (W * H) as usize],
+            }
+        }
+
+        /// Adds a flat object whose edges `important` (vertex pairs) are important.
+        fn add(&mut self, points: &[[f32; 2]], triangles: &[[u32; 3]], important: &[(u32, u32)]) {
+            let positions: Vec<[f32; 3]> = points.iter().map(|p| [p[0], p[1], 0.0]).collect();
+            let mesh = Mesh::new(&positions, triangles).unwrap();
+            let mut flags = vec![0u8; mesh.edges().len()];
+            for &(a, b) in important {
+                flags[local(&mesh, a, b) as usize] = 1;
+            }
+            let ids = (0..flags.len() as u32)
+                .filter(|&e| flags[e as usize] != 0)
+                .collect();
+            let kinds = flags.iter().copied().filter(|&f| f != 0).collect();
+            self.objects
+                .push((mesh, ImportantEdges { ids, kinds, flags }));
+        }
+
+        fn offset(&self, object: usize) -> u32 {
+            self.objects[..object]
+                .iter()
+                .map(|(m, _)| m.edges().len() as u32)
+                .sum()
+        }
+
+        fn global(&self, object: usize, a: u32, b: u32) -> u32 {
+            self.offset(object) + local(&self.objects[object].0, a, b) + 1
+        }
+
+        fn projected(&self, object: usize, e: u32) -> ProjectedEdge {
+            let mesh = &self.objects[object].0;
+            let v = mesh.edges().edges()[e as usize].v;
+            ProjectedEdge {
+                p: v.map(|i| mesh.positions()[i as usize].truncate()),
+                exact: [true, true],
+            }
+        }
+
+        /// Draws edge a–b of `object` with its id, on the pixels the tracer walks.
+        fn paint(&mut self, object: usize, a: u32, b: u32) {
+            let id = self.global(object, a, b);
+            let e = local(&self.objects[object].0, a, b);
+            let [a, b] = self.projected(object, e).p;
+            paint_line(&mut self.ids, W, a, b, id);
+        }
+
+        /// Clears pixels `xs` of row `y` (an occluder).
+        fn erase(&mut self, xs: std::ops::Range<u32>, y: u32) {
+            for x in xs {
+                self.ids[(y * W + x) as usize] = 0;
+            }
+        }
+
+        /// Scans, traces every visible edge and links, checking on the way that every traced
+        /// segment lands in exactly one polyline and no polyline mixes objects.
+        fn link(&self, params: LinkParams) -> Vec<Polyline> {
+            let image = IdImage::new(W, H, self.ids.clone()).unwrap();
+            let total: u32 = self.offset(self.objects.len());
+            let visible = scan(&image, total);
+            let mut traced = TracedEdges::new();
+            for &id in visible.ids() {
+                let object = (0..self.objects.len())
+                    .rev()
+                    .find(|&o| self.offset(o) < id)
+                    .unwrap();
+                let e = id - self.offset(object) - 1;
+                traced.trace(&image, id, &self.projected(object, e), TRACE);
+            }
+            let objects: Vec<LinkObject> = self
+                .objects
+                .iter()
+                .enumerate()
+                .map(|(i, (mesh, important))| LinkObject {
+                    object: i as u32,
+                    graph: mesh.edges(),
+                    important,
+                    id_offset: self.offset(i),
+                    params,
+                })
+                .collect();
+            let polylines = link(&objects, &traced, &visible);
+            for t in traced.iter() {
+                let uses = polylines
+                    .iter()
+                    .flat_map(|p| &p.edges)
+                    .filter(|&&e| e == t.id)
+                    .count();
+                assert_eq!(uses, t.segments.len(), "edge {} in {polylines:?}", t.id);
+            }
+            for p in &polylines {
+                let o = p.object as usize;
+                let range = self.offset(o)..self.offset(o + 1);
+                assert!(p.edges.iter().all(|e| range.contains(&(e - 1))), "{p:?}");
+                let mut sorted = p.edges.clone();
+                sorted.sort_unstable();
+                sorted.dedup();
+                assert_eq!(sorted.len(), p.edges.len(), "an edge twice in {p:?}");
+            }
+            polylines
+        }
+    }
+
+    fn local(mesh: &Mesh, a: u32, b: u32) -> u32 {
+        let v = [a.min(b), a.max(b)];
+        mesh.edges().edges().iter().position(|e| e.v == v).unwrap() as u32
+    }
+
+    fn pt(x: f32, y: f32) -> Vec2 {
+        Vec2::new(x, y)
+    }
+
+    /// Four vertices 0–3 along row 4 (x = 2.5, 12.5, 22.5, 32.5), a strip of triangles below
+    /// (vertices 4–6), the three top edges important.
+    fn chain(s: &mut Scenario) {
+        s.add(
+            &[
+                [2.5, 4.5],
+                [12.5, 4.5],
+                [22.5, 4.5],
+                [32.5, 4.5],
+                [7.5, 14.5],
+                [17.5, 14.5],
+                [27.5, 14.5],
+            ],
+            &[[0, 1, 4], [1, 2, 5], [2, 3, 6]],
+            &[(0, 1), (1, 2), (2, 3)],
+        );
+    }
+
+    const A: [Vec2; 4] = [
+        Vec2::new(2.5, 4.5),
+        Vec2::new(12.5, 4.5),
+        Vec2::new(22.5, 4.5),
+        Vec2::new(32.5, 4.5),
+    ];
+
+    fn painted_chain() -> Scenario {
+        let mut s = Scenario::new();
+        chain(&mut s);
+        for (a, b) in [(0, 1), (1, 2), (2, 3)] {
+            s.paint(0, a, b);
+        }
+        s
+    }
+
+    #[test]
+    fn figure_5a_fully_visible_links_at_both_ends() {
+        let s = painted_chain();
+        let lines = s.link(params(1, 30.0));
+        assert_eq!(lines.len(), 1, "{lines:?}");
+        assert_eq!(lines[0].points, A.to_vec());
+        assert_eq!(
+            lines[0].edges,
+            vec![s.global(0, 0, 1), s.global(0, 1, 2), s.global(0, 2, 3)]
+        );
+    }
+
+    #[test]
+    fn figure_5b_touching_neither_end_is_its_own_polyline() {
+        let mut s = painted_chain();
+        s.erase(12..15, 4);
+        s.erase(20..23, 4);
+        let lines = s.link(params(1, 30.0));
+        let (e0, e1, e2) = (s.global(0, 0, 1), s.global(0, 1, 2), s.global(0, 2, 3));
+        assert_eq!(
+            lines,
+            vec![
+                Polyline {
+                    object: 0,
+                    points: vec![pt(15.5, 4.5), pt(19.5, 4.5)],
+                    edges: vec![e1]
+                },
+                Polyline {
+                    object: 0,
+                    points: vec![A[0], A[1]],
+                    edges: vec![e0]
+                },
+                Polyline {
+                    object: 0,
+                    points: vec![A[2], A[3]],
+                    edges: vec![e2]
+                },
+            ]
+        );
+    }
+
+    #[test]
+    fn figure_5c_two_segments_each_link_at_their_end() {
+        let mut s = painted_chain();
+        s.erase(16..19, 4);
+        let lines = s.link(params(1, 30.0));
+        let (e0, e1, e2) = (s.global(0, 0, 1), s.global(0, 1, 2), s.global(0, 2, 3));
+        assert_eq!(
+            lines,
+            vec![
+                Polyline {
+                    object: 0,
+                    points: vec![A[0], A[1], pt(15.5, 4.5)],
+                    edges: vec![e0, e1]
+                },
+                Polyline {
+                    object: 0,
+                    points: vec![pt(19.5, 4.5), A[2], A[3]],
+                    edges: vec![e1, e2]
+                },
+            ]
+        );
+    }
+
+    #[test]
+    fn figure_5d_one_segment_links_and_one_stands_alone() {
+        let mut s = painted_chain();
+        s.erase(15..18, 4);
+        s.erase(20..23, 4);
+        let lines = s.link(params(1, 30.0));
+        let (e0, e1, e2) = (s.global(0, 0, 1), s.global(0, 1, 2), s.global(0, 2, 3));
+        assert_eq!(
+            lines,
+            vec![
+                Polyline {
+                    object: 0,
+                    points: vec![pt(18.5, 4.5), pt(19.5, 4.5)],
+                    edges: vec![e1]
+                },
+                Polyline {
+                    object: 0,
+                    points: vec![A[0], A[1], pt(14.5, 4.5)],
+                    edges: vec![e0, e1]
+                },
+                Polyline {
+                    object: 0,
+                    points: vec![A[2], A[3]],
+                    edges: vec![e2]
+                },
+            ]
+        );
+    }
+
+    /// A right-angle turn at vertex 1, then straight on east from vertex 2.
+    fn corner(depth_beyond: bool) -> Scenario {
+        let mut s = Scenario::new();
+        s.add(
+            &[[2.5, 4.5], [12.5, 4.5], [12.5, 14.5], [22.5, 14.5]],
+            &[[0, 1, 2], [1, 3, 2]],
+            &[(0, 1), (1, 2), (2, 3)],
+        );
+        s.paint(0, 0, 1);
+        s.paint(0, 1, 2);
+        if depth_beyond {
+            s.paint(0, 2, 3);
+        }
+        s
+    }
+
+    #[test]
+    fn the_angle_limit_decides_a_right_angle() {
+        let s = corner(false);
+        let sharp = s.link(params(1, 60.0));
+        assert_eq!(sharp.len(), 2, "{sharp:?}");
+        let wide = s.link(params(1, 100.0));
+        assert_eq!(wide.len(), 1, "{wide:?}");
+        assert_eq!(
+            wide[0].points,
+            vec![pt(2.5, 4.5), pt(12.5, 4.5), pt(12.5, 14.5)]
+        );
+    }
+
+    #[test]
+    fn an_edge_rejected_for_its_angle_is_not_searched_through() {
+        // East along 0–1; 1–2 turns south (rejected); 2–3 runs east again, reachable at
+        // depth 2 only through 1–2. It must not be linked to 0–1.
+        let s = corner(true);
+        let lines = s.link(params(2, 60.0));
+        let first = s.global(0, 0, 1);
+        let with_first = lines.iter().find(|p| p.edges.contains(&first)).unwrap();
+        assert_eq!(with_first.edges, vec![first], "{lines:?}");
+    }
+
+    #[test]
+    fn depth_2_steps_over_an_edge_missing_from_the_image_and_depth_1_does_not() {
+        let mut s = Scenario::new();
+        chain(&mut s);
+        s.paint(0, 0, 1);
+        s.paint(0, 2, 3);
+        let (e0, e2) = (s.global(0, 0, 1), s.global(0, 2, 3));
+        assert_eq!(s.link(params(1, 30.0)).len(), 2);
+        let lines = s.link(params(2, 30.0));
+        assert_eq!(
+            lines,
+            vec![Polyline {
+                object: 0,
+                points: A.to_vec(),
+                edges: vec![e0, e2]
+            }]
+        );
+    }
+
+    #[test]
+    fn the_search_only_steps_through_important_edges() {
+        let mut s = Scenario::new();
+        s.add(
+            &[
+                [2.5, 4.5],
+                [12.5, 4.5],
+                [22.5, 4.5],
+                [32.5, 4.5],
+                [7.5, 14.5],
+                [17.5, 14.5],
+                [27.5, 14.5],
+            ],
+            &[[0, 1, 4], [1, 2, 5], [2, 3, 6]],
+            &[(0, 1), (2, 3)],
+        );
+        s.paint(0, 0, 1);
+        s.paint(0, 2, 3);
+        assert_eq!(s.link(params(5, 30.0)).len(), 2);
+    }
+
+    #[test]
+    fn links_never_cross_objects() {
+        // Two copies of the chain in the same place: object 0 shows edge 0–1, object 1 shows
+        // edge 1–2. Collinear and sharing a projected vertex, but on different meshes.
+        let mut s = Scenario::new();
+        chain(&mut s);
+        chain(&mut s);
+        s.paint(0, 0, 1);
+        s.paint(1, 1, 2);
+        let lines = s.link(params(3, 30.0));
+        assert_eq!(lines.len(), 2, "{lines:?}");
+        assert_eq!(lines[0].edges, vec![s.global(0, 0, 1)]);
+        assert_eq!(
+            (lines[1].object, lines[1].edges.clone()),
+            (1, vec![s.global(1, 1, 2)])
+        );
+        // The same two edges on one object do link.
+        let mut one = Scenario::new();
+        chain(&mut one);
+        one.paint(0, 0, 1);
+        one.paint(0, 1, 2);
+        assert_eq!(one.link(params(3, 30.0)).len(), 1);
+    }
+
+    #[test]
+    fn each_edge_is_linked_once_at_a_fork() {
+        // West edge 0–1 meets two east edges 1–2 and 1–3 within the angle limit.
+        let mut s = Scenario::new();
+        s.add(
+            &[
+                [4.5, 10.5],
+                [20.5, 10.5],
+                [40.5, 10.5],
+                [40.5, 20.5],
+                [12.5, 2.5],
+            ],
+            &[[0, 1, 4], [1, 2, 3]],
+            &[(0, 1), (1, 2), (1, 3)],
+        );
+        s.paint(0, 0, 1);
+        s.paint(0, 1, 2);
+        s.paint(0, 1, 3);
+        let lines = s.link(params(1, 45.0));
+        assert_eq!(lines.len(), 2, "{lines:?}");
+        // The first valid link in ascending edge order wins; the other is alone.
+        assert_eq!(lines[0].edges, vec![s.global(0, 0, 1), s.global(0, 1, 2)]);
+        assert_eq!(lines[1].edges, vec![s.global(0, 1, 3)]);
+    }
+
+    #[test]
+    fn a_closed_loop_is_one_polyline() {
+        let mut s = Scenario::new();
+        s.add(
+            &[[4.5, 4.5], [24.5, 4.5], [24.5, 24.5], [4.5, 24.5]],
+            &[[0, 1, 2], [0, 2, 3]],
+            &[(0, 1), (1, 2), (2, 3), (3, 0)],
+        );
+        for (a, b) in [(0, 1), (1, 2), (2, 3), (3, 0)] {
+            s.paint(0, a, b);
+        }
+        let lines = s.link(params(1, 100.0));
+        assert_eq!(lines.len(), 1, "{lines:?}");
+        let points = &lines[0].points;
+        assert_eq!(points.len(), 5);
+        assert_eq!(points.first(), points.last());
+        assert_eq!(lines[0].edges.len(), 4);
+    }
+
+    #[test]
+    fn a_line_started_in_its_middle_extends_both_ways() {
+        // Path 2 → 0 → 1 → 3: edge (0, 1), the lowest id, lies in the middle.
+        let mut s = Scenario::new();
+        s.add(
+            &[
+                [17.5, 4.5],
+                [27.5, 4.5],
+                [7.5, 4.5],
+                [37.5, 4.5],
+                [22.5, 14.5],
+            ],
+            &[[2, 0, 4], [0, 1, 4], [1, 3, 4]],
+            &[(2, 0), (0, 1), (1, 3)],
+        );
+        for (a, b) in [(2, 0), (0, 1), (1, 3)] {
+            s.paint(0, a, b);
+        }
+        let lines = s.link(params(1, 30.0));
+        assert_eq!(lines.len(), 1, "{lines:?}");
+        assert_eq!(
+            lines[0].points,
+            vec![pt(7.5, 4.5), pt(17.5, 4.5), pt(27.5, 4.5), pt(37.5, 4.5)]
+        );
+        assert_eq!(
+            lines[0].edges,
+            vec![s.global(0, 2, 0), s.global(0, 0, 1), s.global(0, 1, 3)]
+        );
+    }
+
+    #[test]
+    fn linking_is_deterministic() {
+        let mut s = painted_chain();
+        s.erase(16..19, 4);
+        let first = s.link(params(3, 60.0));
+        for _ in 0..3 {
+            assert_eq!(s.link(params(3, 60.0)), first);
+        }
+    }
+
+    #[test]
+    fn depth_0_links_nothing() {
+        let s = painted_chain();
+        assert_eq!(s.link(params(0, 90.0)).len(), 3);
+    }
 }

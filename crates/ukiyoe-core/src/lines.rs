@@ -1,0 +1,467 @@
+//! A frame's line art over a whole scene: important edges per object, then the analysis of
+//! the reference image (scan → trace → link → strips). Each stage is callable on its own.
+
+use std::time::Instant;
+
+use crate::camera::{Camera, PixelGrid, Projector};
+use crate::error::{Error, Result};
+use crate::frame::Timings;
+use crate::important::{important_edges, ImportantEdges};
+use crate::link::{link, LinkObject, LinkParams, Polyline};
+use crate::scan::{scan, IdImage, VisibleEdges};
+use crate::scene::Scene;
+use crate::strips::{build_strips, resolution_scale, StripParams, Strips};
+use crate::trace::{TraceParams, TracedEdges};
+
+/// One object's important edges for a view, with where its ids start.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjectEdges {
+    /// Index of the object in the scene.
+    pub object: u32,
+    /// Local edge `e` has id `id_offset + e + 1` in the reference image.
+    pub id_offset: u32,
+    pub important: ImportantEdges,
+}
+
+/// What the analysis gives back.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct LineArt {
+    /// Polylines in output pixels.
+    pub polylines: Vec<Polyline>,
+    /// Their ribbons; `StripVertex::polyline` indexes `polylines`.
+    pub strips: Strips,
+}
+
+/// The important edges of every object for `camera`, in scene order.
+///
+/// Id offsets count the edges of all earlier objects, hidden or not, so ids stay stable when
+/// an object is hidden. Hidden objects and objects with lines disabled get no important
+/// edges.
+pub fn scene_important_edges(scene: &Scene, camera: &Camera) -> Result<Vec<ObjectEdges>> {
+    scene.validate()?;
+    camera.validate()?;
+    let mut id_offset = 0u32;
+    let mut out = Vec::with_capacity(scene.objects.len());
+    for (index, object) in scene.objects.iter().enumerate() {
+        let important = if object.visible && object.lines.enabled {
+            important_edges(
+                &object.mesh,
+                &object.lines.params,
+                camera.viewer_in_object(object.transform),
+            )
+        } else {
+            ImportantEdges::default()
+        };
+        out.push(ObjectEdges {
+            object: index as u32,
+            id_offset,
+            important,
+        });
+        // Scene::validate caps the total below u32::MAX.
+        id_offset += object.mesh.edges().len() as u32;
+    }
+    Ok(out)
+}
+
+/// The largest edge id of the scene (ids run from 1 to this).
+pub fn max_edge_id(scene: &Scene) -> u32 {
+    let total: u64 = scene
+        .objects
+        .iter()
+        .map(|o| o.mesh.edges().len() as u64)
+        .sum();
+    total.min(u32::MAX as u64) as u32
+}
+
+/// `edges` ordered by id offset, each with its scene object, for the id → object lookup.
+fn objects_by_offset<'a>(scene: &Scene, edges: &'a [ObjectEdges]) -> Vec<&'a ObjectEdges> {
+    let mut sorted: Vec<&ObjectEdges> = edges
+        .iter()
+        .filter(|e| (e.object as usize) < scene.objects.len())
+        .collect();
+    sorted.sort_by_key(|e| (e.id_offset, e.object));
+    sorted
+}
+
+/// Traces every visible important edge once, in ascending id order, each with its own
+/// object's trace parameters, projected into the id image's grid.
+pub fn trace_visible(
+    scene: &Scene,
+    camera: &Camera,
+    edges: &[ObjectEdges],
+    ids: &IdImage,
+    visible: &VisibleEdges,
+) -> TracedEdges {
+    let sorted = objects_by_offset(scene, edges);
+    let projectors: Vec<Projector> = sorted
+        .iter()
+        .map(|e| {
+            Projector::new(
+                camera,
+                scene.objects[e.object as usize].transform,
+                ids.grid(),
+            )
+        })
+        .collect();
+    let mut traced = TracedEdges::new();
+    for &id in visible.ids() {
+        let after = sorted.partition_point(|e| e.id_offset < id);
+        let Some(k) = after.checked_sub(1) else {
+            continue;
+        };
+        let object_edges = sorted[k];
+        let object = &scene.objects[object_edges.object as usize];
+        let local = id - object_edges.id_offset - 1;
+        if !object_edges.important.contains(local) {
+            continue;
+        }
+        let Some(edge) = object.mesh.edges().edges().get(local as usize) else {
+            continue;
+        };
+        let positions = object.mesh.positions();
+        let [a, b] = edge.v.map(|v| positions[v as usize]);
+        if let Some(projected) = projectors[k].project_edge(a, b) {
+            traced.trace(ids, id, &projected, TraceParams::from(&object.lines.params));
+        }
+    }
+    traced
+}
+
+/// Links traced edges into polylines (reference pixels), each object with its own params.
+pub fn link_traced(
+    scene: &Scene,
+    edges: &[ObjectEdges],
+    traced: &TracedEdges,
+    visible: &VisibleEdges,
+) -> Vec<Polyline> {
+    let objects: Vec<LinkObject> = edges
+        .iter()
+        .filter_map(|e| {
+            let object = scene.objects.get(e.object as usize)?;
+            Some(LinkObject {
+                object: e.object,
+                graph: object.mesh.edges(),
+                important: &e.important,
+                id_offset: e.id_offset,
+                params: LinkParams::from(&object.lines.params),
+            })
+        })
+        .collect();
+    link(&objects, traced, visible)
+}
+
+/// Polylines moved from `reference` to `output` pixels (x and y scaled separately).
+pub fn scale_polylines(
+    polylines: &[Polyline],
+    reference: PixelGrid,
+    output: PixelGrid,
+) -> Vec<Polyline> {
+    let scale = resolution_scale(reference, output);
+    polylines
+        .iter()
+        .map(|p| Polyline {
+            object: p.object,
+            points: p.points.iter().map(|&q| q * scale).collect(),
+            edges: p.edges.clone(),
+        })
+        .collect()
+}
+
+/// Ribbons of polylines in `reference` pixels, built in `output` pixels with each object's
+/// stroke width, minimum length and scale limit.
+pub fn line_strips(
+    scene: &Scene,
+    polylines: &[Polyline],
+    reference: PixelGrid,
+    output: PixelGrid,
+) -> Strips {
+    let params: Vec<StripParams> = scene
+        .objects
+        .iter()
+        .map(|o| StripParams::from(&o.lines.params))
+        .collect();
+    build_strips(polylines, reference, output, &params)
+}
+
+fn ms_since(start: Instant) -> f64 {
+    start.elapsed().as_secs_f64() * 1000.0
+}
+
+/// The whole analysis of a reference image `ids` rendered from `scene` and `camera` with the
+/// ids of `edges` (from [`scene_important_edges`]), for an output image of `output` pixels.
+/// Fills `timings.scan`, `trace`, `link` and `strips` in milliseconds.
+pub fn analyse(
+    scene: &Scene,
+    camera: &Camera,
+    edges: &[ObjectEdges],
+    ids: &IdImage,
+    output: PixelGrid,
+    timings: &mut Timings,
+) -> Result<LineArt> {
+    scene.validate()?;
+    camera.validate()?;
+    for (name, side) in [
+        ("output width", output.width),
+        ("output height", output.height),
+    ] {
+        if side == 0 {
+            return Err(Error::param(name, side, "at least 1 pixel"));
+        }
+    }
+    if edges.len() != scene.objects.len() {
+        return Err(Error::param(
+            "edges",
+            format!("{} objects", edges.len()),
+            format!("one per scene object ({})", scene.objects.len()),
+        ));
+    }
+    for e in edges {
+        let Some(object) = scene.objects.get(e.object as usize) else {
+            return Err(Error::param(
+                "edges",
+                format!("object {}", e.object),
+                "a scene object",
+            ));
+        };
+        let count = object.mesh.edges().len();
+        if !(e.important.flags.is_empty() || e.important.flags.len() == count) {
+            return Err(Error::param(
+                "edges",
+                format!("{} flags for object {}", e.important.flags.len(), e.object),
+                format!("{count}, one per mesh edge"),
+            ));
+        }
+    }
+
+    let start = Instant::now();
+    let visible = scan(ids, max_edge_id(scene));
+    timings.scan = ms_since(start);
+
+    let start = Instant::now();
+    let traced = trace_visible(scene, camera, edges, ids, &visible);
+    timings.trace = ms_since(start);
+
+    let start = Instant::now();
+    let reference_polylines = link_traced(scene, edges, &traced, &visible);
+    timings.link = ms_since(start);
+
+    let start = Instant::now();
+    let strips = line_strips(scene, &reference_polylines, ids.grid(), output);
+    let polylines = scale_polylines(&reference_polylines, ids.grid(), output);
+    timings.strips = ms_since(start);
+
+    Ok(LineArt { polylines, strips })
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use glam::{Mat4, Vec2, Vec3};
+
+    use super::*;
+    use crate::camera::Projection;
+    use crate::mesh::Mesh;
+    use crate::scene::Object;
+    use crate::trace::testing::paint_line;
+
+    /// A 2 × 2 square in the z = 0 plane: four boundary edges and one diagonal.
+    fn square() -> Arc<Mesh> {
+        let p = [[-1., -1., 0.], [1., -1., 0.], [1., 1., 0.], [-1., 1., 0.]];
+        Arc::new(Mesh::new(&p, &[[0, 1, 2], [0, 2, 3]]).unwrap())
+    }
+
+    fn front_camera() -> Camera {
+        Camera::look_at(
+            Vec3::new(0.0, 0.0, 5.0),
+            Vec3::ZERO,
+            Vec3::Y,
+            Projection::Perspective { fov_y_deg: 45.0 },
+            0.1,
+            100.0,
+        )
+        .unwrap()
+    }
+
+    /// Two squares side by side, corners at 90° (so linking needs a wide angle).
+    fn two_squares() -> Scene {
+        let mut left = Object::new(square());
+        left.transform = Mat4::from_translation(Vec3::new(-1.2, 0.0, 0.0));
+        left.lines.params.max_link_angle_deg = 100.0;
+        let mut right = Object::new(square());
+        right.transform = Mat4::from_translation(Vec3::new(1.2, 0.0, 0.0));
+        right.lines.params.max_link_angle_deg = 100.0;
+        Scene {
+            objects: vec![left, right],
+            lights: vec![],
+        }
+    }
+
+    /// The id image of the scene's important edges, drawn without occlusion.
+    fn reference(
+        scene: &Scene,
+        camera: &Camera,
+        edges: &[ObjectEdges],
+        grid: PixelGrid,
+    ) -> IdImage {
+        let mut ids = vec![0u32; (grid.width * grid.height) as usize];
+        for e in edges {
+            let object = &scene.objects[e.object as usize];
+            let projector = Projector::new(camera, object.transform, grid);
+            for &local in &e.important.ids {
+                let edge = object.mesh.edges().edges()[local as usize];
+                let [a, b] = edge.v.map(|v| object.mesh.positions()[v as usize]);
+                let p = projector.project_edge(a, b).unwrap();
+                paint_line(
+                    &mut ids,
+                    grid.width,
+                    p.p[0],
+                    p.p[1],
+                    e.id_offset + local + 1,
+                );
+            }
+        }
+        IdImage::new(grid.width, grid.height, ids).unwrap()
+    }
+
+    const REFERENCE: PixelGrid = PixelGrid {
+        width: 160,
+        height: 90,
+    };
+    const OUTPUT: PixelGrid = PixelGrid {
+        width: 320,
+        height: 270,
+    };
+
+    #[test]
+    fn important_edges_are_per_object_with_stable_offsets() {
+        let mut scene = two_squares();
+        let edges = scene_important_edges(&scene, &front_camera()).unwrap();
+        assert_eq!(edges.len(), 2);
+        assert_eq!((edges[0].object, edges[0].id_offset), (0, 0));
+        assert_eq!((edges[1].object, edges[1].id_offset), (1, 5));
+        assert_eq!(edges[0].important.ids.len(), 4);
+        // Hiding or disabling keeps the offsets and empties the edges.
+        scene.objects[0].visible = false;
+        scene.objects[1].lines.enabled = false;
+        let edges = scene_important_edges(&scene, &front_camera()).unwrap();
+        assert_eq!(edges[1].id_offset, 5);
+        assert!(edges.iter().all(|e| e.important.ids.is_empty()));
+        assert_eq!(max_edge_id(&scene), 10);
+        // Bad input is refused.
+        scene.objects[0].lines.params.scale_limit = 0.0;
+        assert!(scene_important_edges(&scene, &front_camera()).is_err());
+        let mut camera = front_camera();
+        camera.near = -1.0;
+        assert!(scene_important_edges(&two_squares(), &camera).is_err());
+    }
+
+    #[test]
+    fn analyse_links_each_square_into_one_closed_stroke() {
+        let scene = two_squares();
+        let camera = front_camera();
+        let edges = scene_important_edges(&scene, &camera).unwrap();
+        let ids = reference(&scene, &camera, &edges, REFERENCE);
+        let mut timings = Timings::default();
+        let art = analyse(&scene, &camera, &edges, &ids, OUTPUT, &mut timings).unwrap();
+        assert_eq!(art.polylines.len(), 2, "{:?}", art.polylines);
+        for (k, line) in art.polylines.iter().enumerate() {
+            assert_eq!(line.object, k as u32);
+            assert_eq!(line.edges.len(), 4);
+            assert_eq!(line.points.len(), 5);
+            assert!(line.points[0].distance(line.points[4]) < 1e-3);
+            for p in &line.points {
+                assert!(
+                    p.x >= 0.0 && p.y >= 0.0 && p.x < 320.0 && p.y < 270.0,
+                    "{p}"
+                );
+            }
+        }
+        // Output pixels: the reference is scaled by (2, 3).
+        let scale = Vec2::new(2.0, 3.0);
+        let projector = Projector::new(&camera, scene.objects[0].transform, REFERENCE);
+        let corner = projector
+            .project_point(Vec3::new(-1.0, -1.0, 0.0))
+            .unwrap()
+            .truncate();
+        assert!(art.polylines[0]
+            .points
+            .iter()
+            .any(|p| p.distance(corner * scale) < 1e-3));
+        // Four segments of two triangles each, per square.
+        assert_eq!(art.strips.indices.len(), 2 * 4 * 6);
+        assert!(timings.scan >= 0.0 && timings.trace >= 0.0);
+        assert!(timings.link >= 0.0 && timings.strips >= 0.0);
+    }
+
+    #[test]
+    fn stages_one_by_one_match_analyse() {
+        let scene = two_squares();
+        let camera = front_camera();
+        let edges = scene_important_edges(&scene, &camera).unwrap();
+        let ids = reference(&scene, &camera, &edges, REFERENCE);
+        let visible = scan(&ids, max_edge_id(&scene));
+        assert_eq!(visible.len(), 8);
+        let traced = trace_visible(&scene, &camera, &edges, &ids, &visible);
+        assert_eq!(traced.ids(), visible.ids());
+        let linked = link_traced(&scene, &edges, &traced, &visible);
+        let scaled = scale_polylines(&linked, ids.grid(), OUTPUT);
+        let art = analyse(
+            &scene,
+            &camera,
+            &edges,
+            &ids,
+            OUTPUT,
+            &mut Timings::default(),
+        )
+        .unwrap();
+        assert_eq!(scaled, art.polylines);
+        assert_eq!(line_strips(&scene, &linked, ids.grid(), OUTPUT), art.strips);
+    }
+
+    #[test]
+    fn the_default_angle_limit_breaks_square_corners() {
+        let mut scene = two_squares();
+        for o in &mut scene.objects {
+            o.lines.params.max_link_angle_deg = 60.0;
+        }
+        let camera = front_camera();
+        let edges = scene_important_edges(&scene, &camera).unwrap();
+        let ids = reference(&scene, &camera, &edges, REFERENCE);
+        let art = analyse(
+            &scene,
+            &camera,
+            &edges,
+            &ids,
+            OUTPUT,
+            &mut Timings::default(),
+        )
+        .unwrap();
+        assert_eq!(art.polylines.len(), 8);
+    }
+
+    #[test]
+    fn mismatched_edges_are_refused() {
+        let scene = two_squares();
+        let camera = front_camera();
+        let edges = scene_important_edges(&scene, &camera).unwrap();
+        let ids = reference(&scene, &camera, &edges, REFERENCE);
+        let mut t = Timings::default();
+        assert!(analyse(&scene, &camera, &edges[..1], &ids, OUTPUT, &mut t).is_err());
+        let mut wrong = edges.clone();
+        wrong[1].object = 9;
+        assert!(analyse(&scene, &camera, &wrong, &ids, OUTPUT, &mut t).is_err());
+        let mut wrong = edges.clone();
+        wrong[0].important.flags.push(1);
+        assert!(analyse(&scene, &camera, &wrong, &ids, OUTPUT, &mut t).is_err());
+        let empty = PixelGrid {
+            width: 0,
+            height: 10,
+        };
+        assert!(analyse(&scene, &camera, &edges, &ids, empty, &mut t).is_err());
+        // The stage functions skip what they cannot place instead of failing.
+        let visible = scan(&ids, max_edge_id(&scene));
+        let traced = trace_visible(&scene, &camera, &wrong[..1], &ids, &visible);
+        assert_eq!(traced.len(), 4);
+    }
+}

@@ -1,0 +1,373 @@
+//! Strips (paper §2.1.6): a ribbon of triangles along each polyline, in output pixels,
+//! ready for the stroke pass's vertex and index buffers.
+
+use glam::Vec2;
+
+use crate::camera::PixelGrid;
+use crate::link::Polyline;
+use crate::params::LineParams;
+
+/// One ribbon vertex. Keep in sync with the stroke pass's vertex layout.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct StripVertex {
+    /// Output pixels (y down).
+    pub position: [f32; 2],
+    /// Arc length from the polyline's start, in output pixels (u of the stroke texture).
+    pub along_px: f32,
+    /// −1 on the left of the direction of travel, +1 on the right (v of the stroke texture).
+    pub across: f32,
+    /// The polyline's total length in output pixels.
+    pub length_px: f32,
+    /// The stroke width in output pixels.
+    pub width_px: f32,
+    /// Index of the polyline in the slice given to [`build_strips`].
+    pub polyline: u32,
+    /// Index of the object in the scene.
+    pub object: u32,
+}
+
+/// Ribbons of all polylines: a triangle list, two triangles per polyline segment.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Strips {
+    pub vertices: Vec<StripVertex>,
+    pub indices: Vec<u32>,
+}
+
+/// How one object's ribbons are shaped.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StripParams {
+    /// Ribbon width in output pixels.
+    pub width_px: f32,
+    /// Polylines shorter than this (output pixels) are dropped.
+    pub min_length_px: f32,
+    /// Cap on the mitre scale of corner ribs (at least 1).
+    pub scale_limit: f32,
+}
+
+impl From<&LineParams> for StripParams {
+    fn from(p: &LineParams) -> Self {
+        Self {
+            width_px: p.stroke_width_px,
+            min_length_px: p.min_length_px,
+            scale_limit: p.scale_limit,
+        }
+    }
+}
+
+/// Per-axis factor from reference to output pixels (the two may differ in aspect).
+pub fn resolution_scale(reference: PixelGrid, output: PixelGrid) -> Vec2 {
+    Vec2::new(
+        output.width as f32 / reference.width.max(1) as f32,
+        output.height as f32 / reference.height.max(1) as f32,
+    )
+}
+
+/// Consecutive points closer than this (output pixels) are merged.
+const SAME_POINT_PX: f32 = 1e-3;
+
+/// Builds the ribbons of `polylines` (in `reference` pixels) in `output` pixels, each shaped
+/// by `params[polyline.object]` (polylines of objects without params are skipped).
+///
+/// Points are scaled to the output first (x and y separately), non-finite and repeated points
+/// dropped, and polylines shorter than the minimum length dropped. A rib at each vertex is
+/// perpendicular to v[i+1] − v[i−1] (the single segment at the ends), half the width on each
+/// side, and corner ribs are lengthened by f = |r| / (r · n), with n the mean of the two
+/// adjacent segment normals (exactly the mitre when the two segments are equally long),
+/// capped by the scale limit.
+pub fn build_strips(
+    polylines: &[Polyline],
+    reference: PixelGrid,
+    output: PixelGrid,
+    params: &[StripParams],
+) -> Strips {
+    let scale = resolution_scale(reference, output);
+    let mut strips = Strips::default();
+    let mut points: Vec<Vec2> = Vec::new();
+    let mut along: Vec<f32> = Vec::new();
+    for (index, polyline) in polylines.iter().enumerate() {
+        let Some(p) = params.get(polyline.object as usize) else {
+            continue;
+        };
+        points.clear();
+        for &q in &polyline.points {
+            let q = q * scale;
+            if q.is_finite()
+                && points
+                    .last()
+                    .is_none_or(|l| l.distance_squared(q) > SAME_POINT_PX * SAME_POINT_PX)
+            {
+                points.push(q);
+            }
+        }
+        if points.len() < 2 {
+            continue;
+        }
+        along.clear();
+        let mut total = 0.0f32;
+        along.push(0.0);
+        for w in points.windows(2) {
+            total += w[0].distance(w[1]);
+            along.push(total);
+        }
+        if !(total.is_finite() && total >= p.min_length_px) {
+            continue;
+        }
+        let width = if p.width_px.is_finite() {
+            p.width_px.max(0.0)
+        } else {
+            0.0
+        };
+        let limit = if p.scale_limit.is_finite() {
+            p.scale_limit.max(1.0)
+        } else {
+            1.0
+        };
+        let Ok(base) = u32::try_from(strips.vertices.len()) else {
+            break;
+        };
+        let n = points.len();
+        for i in 0..n {
+            let (rib, f) = rib(&points, i, limit);
+            let offset = rib * (0.5 * width * f);
+            for (position, across) in [(points[i] + offset, -1.0), (points[i] - offset, 1.0)] {
+                strips.vertices.push(StripVertex {
+                    position: position.to_array(),
+                    along_px: along[i],
+                    across,
+                    length_px: total,
+                    width_px: width,
+                    polyline: index as u32,
+                    object: polyline.object,
+                });
+            }
+        }
+        for i in 0..n as u32 - 1 {
+            let (l0, r0, l1, r1) = (
+                base + 2 * i,
+                base + 2 * i + 1,
+                base + 2 * i + 2,
+                base + 2 * i + 3,
+            );
+            strips.indices.extend_from_slice(&[l0, r0, l1, r0, r1, l1]);
+        }
+    }
+    strips
+}
+
+/// The unit rib direction at vertex `i` (pointing left of travel) and its mitre scale.
+fn rib(points: &[Vec2], i: usize, limit: f32) -> (Vec2, f32) {
+    let n = points.len();
+    let left = |d: Vec2| Vec2::new(d.y, -d.x).normalize_or_zero();
+    if i == 0 {
+        return (left(points[1] - points[0]), 1.0);
+    }
+    if i == n - 1 {
+        return (left(points[n - 1] - points[n - 2]), 1.0);
+    }
+    let (incoming, outgoing) = (points[i] - points[i - 1], points[i + 1] - points[i]);
+    let across = points[i + 1] - points[i - 1];
+    // A hairpin (back where it came from) has no neighbour direction: use the way in.
+    let r = if across.length() > SAME_POINT_PX {
+        left(across)
+    } else {
+        left(incoming)
+    };
+    let normal = (left(incoming) + left(outgoing)) * 0.5;
+    let cos = r.dot(normal);
+    let f = if cos > 1.0 / limit { 1.0 / cos } else { limit };
+    (r, f.min(limit))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GRID: PixelGrid = PixelGrid {
+        width: 100,
+        height: 100,
+    };
+
+    fn polyline(object: u32, points: &[(f32, f32)]) -> Polyline {
+        Polyline {
+            object,
+            points: points.iter().map(|&(x, y)| Vec2::new(x, y)).collect(),
+            edges: vec![],
+        }
+    }
+
+    fn params(width_px: f32, min_length_px: f32, scale_limit: f32) -> StripParams {
+        StripParams {
+            width_px,
+            min_length_px,
+            scale_limit,
+        }
+    }
+
+    /// The rib at vertex `i` of the single polyline in `strips`: left − right.
+    fn rib_at(strips: &Strips, i: usize) -> Vec2 {
+        let l = Vec2::from(strips.vertices[2 * i].position);
+        let r = Vec2::from(strips.vertices[2 * i + 1].position);
+        l - r
+    }
+
+    #[test]
+    fn vertex_layout_is_tight_and_pod() {
+        assert_eq!(std::mem::size_of::<StripVertex>(), 32);
+        let strips = build_strips(
+            &[polyline(0, &[(0., 0.), (10., 0.)])],
+            GRID,
+            GRID,
+            &[params(2., 0., 3.)],
+        );
+        let bytes: &[u8] = bytemuck::cast_slice(&strips.vertices);
+        assert_eq!(bytes.len(), 4 * 32);
+    }
+
+    #[test]
+    fn ribs_are_perpendicular_to_the_neighbour_direction() {
+        let points = [(10., 10.), (30., 14.), (45., 40.), (47., 80.)];
+        let strips = build_strips(&[polyline(0, &points)], GRID, GRID, &[params(4., 0., 100.)]);
+        let v: Vec<Vec2> = points.iter().map(|&(x, y)| Vec2::new(x, y)).collect();
+        assert_eq!(strips.vertices.len(), 8);
+        // Ends: perpendicular to their one segment, exactly the width long.
+        for (i, d) in [(0, v[1] - v[0]), (3, v[3] - v[2])] {
+            let r = rib_at(&strips, i);
+            assert!(r.dot(d).abs() < 1e-3, "end {i}: {r} · {d}");
+            assert!((r.length() - 4.0).abs() < 1e-4);
+        }
+        // Inside: perpendicular to v[i+1] − v[i−1], centred on the vertex.
+        for i in 1..3 {
+            let r = rib_at(&strips, i);
+            assert!(r.dot(v[i + 1] - v[i - 1]).abs() < 1e-3, "vertex {i}");
+            let mid = (Vec2::from(strips.vertices[2 * i].position)
+                + Vec2::from(strips.vertices[2 * i + 1].position))
+                * 0.5;
+            assert!(mid.distance(v[i]) < 1e-4);
+        }
+        // Left of travel: moving +x on a y-down image, left is −y.
+        assert!(strips.vertices[0].position[1] < strips.vertices[1].position[1]);
+        assert_eq!(
+            (strips.vertices[0].across, strips.vertices[1].across),
+            (-1.0, 1.0)
+        );
+    }
+
+    #[test]
+    fn a_right_angle_corner_scales_by_sqrt_2_up_to_the_limit() {
+        let corner = [polyline(0, &[(10., 10.), (30., 10.), (30., 30.)])];
+        let strips = build_strips(&corner, GRID, GRID, &[params(2., 0., 3.)]);
+        assert!((rib_at(&strips, 1).length() - 2.0 * 2f32.sqrt()).abs() < 1e-4);
+        let capped = build_strips(&corner, GRID, GRID, &[params(2., 0., 1.2)]);
+        assert!((rib_at(&capped, 1).length() - 2.4).abs() < 1e-4);
+        // A straight run is not scaled.
+        let straight = [polyline(0, &[(10., 10.), (20., 10.), (30., 10.)])];
+        let strips = build_strips(&straight, GRID, GRID, &[params(2., 0., 3.)]);
+        assert!((rib_at(&strips, 1).length() - 2.0).abs() < 1e-5);
+        // A hairpin is capped, and finite.
+        let hairpin = [polyline(0, &[(10., 10.), (30., 10.), (10., 10.)])];
+        let strips = build_strips(&hairpin, GRID, GRID, &[params(2., 0., 3.)]);
+        assert!((rib_at(&strips, 1).length() - 6.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn short_polylines_are_dropped_and_indices_kept() {
+        let lines = [
+            polyline(0, &[(10., 10.), (13., 10.)]),
+            polyline(0, &[(10., 20.), (15., 20.), (15., 21.)]),
+            polyline(0, &[(50., 50.)]),
+        ];
+        let strips = build_strips(&lines, GRID, GRID, &[params(2., 4., 3.)]);
+        assert_eq!(strips.vertices.len(), 6);
+        assert!(strips.vertices.iter().all(|v| v.polyline == 1));
+        assert_eq!(strips.indices, vec![0, 1, 2, 1, 3, 2, 2, 3, 4, 3, 5, 4]);
+        let last = strips.vertices.last().unwrap();
+        assert_eq!((last.along_px, last.length_px), (6.0, 6.0));
+        // With no minimum the first is kept too; a single point never makes a strip.
+        let all = build_strips(&lines, GRID, GRID, &[params(2., 0., 3.)]);
+        assert_eq!(all.vertices.len(), 10);
+    }
+
+    #[test]
+    fn coordinates_scale_from_reference_to_output_per_axis() {
+        let reference = PixelGrid {
+            width: 640,
+            height: 360,
+        };
+        let output = PixelGrid {
+            width: 1280,
+            height: 1080,
+        };
+        assert_eq!(resolution_scale(reference, output), Vec2::new(2.0, 3.0));
+        let line = [polyline(0, &[(10., 10.), (20., 10.), (20., 20.)])];
+        let strips = build_strips(&line, reference, output, &[params(0., 25.0, 3.)]);
+        let centres: Vec<[f32; 2]> = strips
+            .vertices
+            .iter()
+            .step_by(2)
+            .map(|v| v.position)
+            .collect();
+        assert_eq!(centres, vec![[20., 30.], [40., 30.], [40., 60.]]);
+        assert_eq!(strips.vertices.last().unwrap().length_px, 50.0);
+        // 50 output pixels long although only 20 reference pixels: kept at min 25, not at 60.
+        assert!(
+            build_strips(&line, reference, output, &[params(0., 60.0, 3.)])
+                .vertices
+                .is_empty()
+        );
+    }
+
+    #[test]
+    fn repeated_and_non_finite_points_are_dropped() {
+        let clean = build_strips(
+            &[polyline(0, &[(10., 10.), (20., 10.), (20., 20.)])],
+            GRID,
+            GRID,
+            &[params(2., 0., 3.)],
+        );
+        let messy = polyline(
+            0,
+            &[
+                (10., 10.),
+                (10., 10.),
+                (f32::NAN, 3.),
+                (20., 10.),
+                (20., 10.0001),
+                (f32::INFINITY, 1.),
+                (20., 20.),
+            ],
+        );
+        let strips = build_strips(&[messy], GRID, GRID, &[params(2., 0., 3.)]);
+        assert_eq!(strips.vertices.len(), clean.vertices.len());
+        for (a, b) in strips.vertices.iter().zip(&clean.vertices) {
+            assert!(Vec2::from(a.position).distance(Vec2::from(b.position)) < 1e-2);
+        }
+        assert!(strips
+            .vertices
+            .iter()
+            .all(|v| v.position.iter().all(|c| c.is_finite())));
+    }
+
+    #[test]
+    fn params_are_per_object() {
+        let lines = [
+            polyline(0, &[(0., 0.), (10., 0.)]),
+            polyline(1, &[(0., 5.), (10., 5.)]),
+            polyline(7, &[(0., 9.), (10., 9.)]),
+        ];
+        let strips = build_strips(
+            &lines,
+            GRID,
+            GRID,
+            &[params(2., 0., 3.), params(6., 0., 3.)],
+        );
+        let widths: Vec<(u32, f32)> = strips
+            .vertices
+            .iter()
+            .step_by(2)
+            .map(|v| (v.object, v.width_px))
+            .collect();
+        assert_eq!(widths, vec![(0, 2.0), (0, 2.0), (1, 6.0), (1, 6.0)]);
+        assert!((rib_at(&strips, 2).length() - 6.0).abs() < 1e-5);
+    }
+}
