@@ -5,7 +5,7 @@ export PYO3_PYTHON := $(abspath $(PY))
 # Tests, benches and the wheel share one release build of wgpu.
 CARGO_FLAGS := --release
 
-SYSTEM_PACKAGES := mesa-vulkan-drivers libvulkan1 vulkan-tools xvfb xauth
+SYSTEM_PACKAGES := mesa-vulkan-drivers libvulkan1 vulkan-tools xvfb xauth libx11-6 libxcursor1 libxrandr2 libxi6 libxtst6 libxkbcommon-x11-0
 
 .PHONY: demo test system venv build check-rust test-rust test-python bench clean-venv
 

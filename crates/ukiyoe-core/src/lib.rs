@@ -11,10 +11,14 @@ pub mod lines;
 pub mod link;
 pub mod mesh;
 pub mod params;
+#[cfg(feature = "render")]
+pub mod render;
 pub mod scan;
 pub mod scene;
 pub mod strips;
 pub mod style;
 pub mod trace;
+#[cfg(feature = "viewer")]
+pub mod viewer;
 
 pub use error::{Error, Result};

@@ -1,0 +1,149 @@
+//! The colour pass (`shaders/colour.wgsl`): each visible object's colour block with its own
+//! fill (flat, pattern, Bokashi 1 or 2) and screen-space noise, depth-tested, over the paper.
+
+use crate::error::Result;
+use crate::scene::Scene;
+use crate::style::{Fill, PatternSource, Shading};
+
+use super::bindings::{Bindings, Layouts};
+use super::context::RenderContext;
+use super::meshes::{MeshCache, POSITION_LAYOUT};
+use super::pipelines::{output_constants, target, triangles, FormatPipelines, PipelineKey};
+use super::reference::depth_stencil;
+
+/// Pipeline variants, one per fill (Bokashi 2 twice, per vertex and per fragment).
+mod variant {
+    pub const FLAT: u32 = 0;
+    pub const PATTERN: u32 = 1;
+    pub const BOKASHI1: u32 = 2;
+    pub const BOKASHI2_GOURAUD: u32 = 3;
+    pub const BOKASHI2_PHONG: u32 = 4;
+}
+
+fn variant_of(fill: &Fill) -> u32 {
+    match fill {
+        Fill::Flat => variant::FLAT,
+        Fill::Pattern { .. } => variant::PATTERN,
+        Fill::Bokashi1 { .. } => variant::BOKASHI1,
+        Fill::Bokashi2 {
+            shading: Shading::Gouraud,
+            ..
+        } => variant::BOKASHI2_GOURAUD,
+        Fill::Bokashi2 {
+            shading: Shading::Phong,
+            ..
+        } => variant::BOKASHI2_PHONG,
+    }
+}
+
+#[derive(Debug)]
+pub(crate) struct ColourPass {
+    pipelines: FormatPipelines,
+}
+
+fn build(
+    device: &wgpu::Device,
+    module: &wgpu::ShaderModule,
+    layout: &wgpu::PipelineLayout,
+    key: PipelineKey,
+) -> wgpu::RenderPipeline {
+    // `FILL` in colour.wgsl numbers the fills as the variants do, Bokashi 2 being 3 for both.
+    let fill = key.variant.min(variant::BOKASHI2_GOURAUD);
+    let phong = key.variant == variant::BOKASHI2_PHONG;
+    let [linear] = output_constants(key.format);
+    let constants = [
+        linear,
+        ("FILL", fill as f64),
+        ("PHONG", if phong { 1.0 } else { 0.0 }),
+    ];
+    let options = wgpu::PipelineCompilationOptions {
+        constants: &constants,
+        ..Default::default()
+    };
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("colour"),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module,
+            entry_point: Some("vs_colour"),
+            compilation_options: options.clone(),
+            buffers: &[Some(POSITION_LAYOUT)],
+        },
+        primitive: triangles(key.cull),
+        // LessEqual: the front surface must pass against the reference depth it may start from,
+        // which equals its own depth when the bias is 0.
+        depth_stencil: Some(depth_stencil(
+            Default::default(),
+            true,
+            wgpu::CompareFunction::LessEqual,
+        )),
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module,
+            entry_point: Some("fs_colour"),
+            compilation_options: options,
+            targets: &target(key.format, None),
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+impl ColourPass {
+    pub fn new(context: &RenderContext, layouts: &Layouts) -> Result<Self> {
+        let device = context.device();
+        let module = context.shader("colour")?;
+        let layout = layouts.pipeline_layout(
+            device,
+            "colour",
+            &[&layouts.frame, &layouts.object, &layouts.texture],
+        );
+        Ok(Self {
+            pipelines: FormatPipelines::new(module, layout, build),
+        })
+    }
+
+    /// Draws the objects of `order` with their uniform slots, fills and patterns (user images
+    /// must have been prepared in `bindings`).
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw(
+        &mut self,
+        device: &wgpu::Device,
+        pass: &mut wgpu::RenderPass<'_>,
+        format: wgpu::TextureFormat,
+        scene: &Scene,
+        order: &[usize],
+        meshes: &MeshCache,
+        bindings: &Bindings,
+    ) {
+        pass.set_bind_group(0, &bindings.frame, &[]);
+        for &index in order {
+            let object = &scene.objects[index];
+            let Some(mesh) = meshes.get(&object.mesh) else {
+                continue;
+            };
+            let pattern = match &object.colour.fill {
+                Fill::Pattern {
+                    source: PatternSource::Builtin(p),
+                    ..
+                } => bindings.pattern(*p),
+                Fill::Pattern {
+                    source: PatternSource::Image(image),
+                    ..
+                } => bindings.user_image(image).unwrap_or(&bindings.no_pattern),
+                _ => &bindings.no_pattern,
+            };
+            let key = PipelineKey {
+                format,
+                cull: mesh.cull,
+                variant: variant_of(&object.colour.fill),
+            };
+            pass.set_pipeline(&self.pipelines.get(device, key));
+            pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
+            pass.set_bind_group(2, pattern, &[]);
+            pass.set_vertex_buffer(0, mesh.positions.slice(..));
+            pass.set_index_buffer(mesh.triangles.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+        }
+    }
+}

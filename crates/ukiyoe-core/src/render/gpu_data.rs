@@ -1,0 +1,61 @@
+//! Data laid out for the GPU: uniforms and instance records.
+//!
+//! Keep in sync with `shaders/common.wgsl` (`FrameUniforms`, `ObjectUniforms`) and the vertex
+//! layouts in `reference.rs`; `tests/shaders.rs` compares the sizes with naga's layout.
+
+use bytemuck::{Pod, Zeroable};
+
+use crate::scene::MAX_LIGHTS;
+
+/// Per-frame values, bind group 0.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+pub(crate) struct FrameUniforms {
+    pub output_size: [f32; 2],
+    pub reference_size: [f32; 2],
+    pub background: [f32; 4],
+    pub eye: [f32; 4],
+    pub light_count: u32,
+    pub paper: u32,
+    pub _pad: [u32; 2],
+    /// xyz: world position, w: strength.
+    pub lights: [[f32; 4]; MAX_LIGHTS],
+}
+
+/// Per-object values, bind group 1 at a dynamic offset.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+pub(crate) struct ObjectUniforms {
+    pub clip_from_object: [[f32; 4]; 4],
+    pub reference_clip_from_object: [[f32; 4]; 4],
+    pub world_from_object: [[f32; 4]; 4],
+    pub colour: [f32; 4],
+    pub shade: [f32; 4],
+    pub pattern_ink: [f32; 4],
+    pub line_ink: [f32; 4],
+    /// xyz: world centre, w: world radius.
+    pub centre: [f32; 4],
+    pub centre_px: [f32; 2],
+    pub noise_tile_px: f32,
+    pub pattern_tile_px: f32,
+    pub gradation_point_px: [f32; 2],
+    pub light_dir_px: [f32; 2],
+    pub gradation_width_px: f32,
+    pub noise_strength: f32,
+    pub _pad: [u32; 2],
+}
+
+/// One important edge for the reference pass: its end points in object space and its global id.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
+pub(crate) struct EdgeInstance {
+    pub p0: [f32; 3],
+    pub p1: [f32; 3],
+    pub id: u32,
+}
+
+/// WGSL struct name → size of the Rust struct.
+pub(crate) const HOST_STRUCT_SIZES: [(&str, usize); 2] = [
+    ("FrameUniforms", std::mem::size_of::<FrameUniforms>()),
+    ("ObjectUniforms", std::mem::size_of::<ObjectUniforms>()),
+];

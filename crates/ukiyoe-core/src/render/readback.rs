@@ -1,0 +1,190 @@
+//! The one place that copies textures back to the CPU: staging buffers, buffer mapping and the
+//! 256-byte row padding of texture copies.
+//!
+//! Mapped slices have no alignment guarantee, so values are decoded byte by byte, never cast.
+
+use std::sync::{mpsc, Mutex, PoisonError};
+use std::time::Duration;
+
+use crate::error::{Error, Result};
+
+use super::context::RenderContext;
+
+/// How long a mapping may take once the GPU is idle (only reached when another thread's poll
+/// is delivering the callback).
+const MAP_TIMEOUT: Duration = Duration::from_secs(30);
+
+/// Row pitch of a texture copy: `width * bytes_per_pixel` rounded up to 256 bytes.
+pub(crate) fn padded_bytes_per_row(width: u32, bytes_per_pixel: u32) -> u32 {
+    let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    (width * bytes_per_pixel).div_ceil(align) * align
+}
+
+/// Copies `out.len() / row_bytes` rows of `row_bytes` out of `data`, whose rows are
+/// `padded_row` bytes apart, dropping the padding. One copy when there is none.
+pub(crate) fn remove_padding(data: &[u8], row_bytes: usize, padded_row: usize, out: &mut [u8]) {
+    if row_bytes == padded_row {
+        out.copy_from_slice(&data[..out.len()]);
+        return;
+    }
+    for (row, tight) in data.chunks(padded_row).zip(out.chunks_exact_mut(row_bytes)) {
+        tight.copy_from_slice(&row[..row_bytes]);
+    }
+}
+
+/// A reusable staging buffer for one texture at a time. The copy asks for the buffer to be
+/// mapped as soon as its submission completes, so one poll covers the work and the mapping.
+#[derive(Debug, Default)]
+pub(crate) struct Readback {
+    buffer: Option<wgpu::Buffer>,
+    /// The copy waiting to be read: its size and the map callback's result.
+    pending: Option<Pending>,
+}
+
+#[derive(Debug)]
+struct Pending {
+    width: u32,
+    height: u32,
+    bytes_per_pixel: u32,
+    /// In a mutex only so that renderers are `Sync`; it is taken apart, never locked.
+    mapped: Mutex<mpsc::Receiver<std::result::Result<(), wgpu::BufferAsyncError>>>,
+}
+
+impl Readback {
+    /// Records a copy of the whole of `texture` (one mip, one layer) into the staging buffer,
+    /// to be mapped when `encoder`'s submission completes.
+    pub fn copy(
+        &mut self,
+        device: &wgpu::Device,
+        encoder: &mut wgpu::CommandEncoder,
+        texture: &wgpu::Texture,
+        bytes_per_pixel: u32,
+    ) {
+        let (width, height) = (texture.width(), texture.height());
+        let padded = padded_bytes_per_row(width, bytes_per_pixel);
+        let size = padded as u64 * height as u64;
+        // A copy that was never read (its frame failed) may have left the buffer mapped, or
+        // waiting to be: start afresh rather than guess which.
+        if self.pending.take().is_some() {
+            self.buffer = None;
+        }
+        if self.buffer.as_ref().is_none_or(|b| b.size() < size) {
+            self.buffer = Some(device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("readback"),
+                size,
+                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                mapped_at_creation: false,
+            }));
+        }
+        let Some(buffer) = &self.buffer else { return };
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded),
+                    rows_per_image: Some(height),
+                },
+            },
+            wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            },
+        );
+        let (sender, mapped) = mpsc::channel();
+        encoder.map_buffer_on_submit(buffer, wgpu::MapMode::Read, ..size, move |result| {
+            // The receiver is dropped only when a newer copy replaces this one.
+            let _ = sender.send(result);
+        });
+        self.pending = Some(Pending {
+            width,
+            height,
+            bytes_per_pixel,
+            mapped: Mutex::new(mapped),
+        });
+    }
+
+    /// The copied RGBA8 pixels, tight rows top first (after the copy's submission).
+    pub fn read_bytes(&mut self, context: &RenderContext) -> Result<Vec<u8>> {
+        self.read_with(context, |data, row, padded, height| {
+            let mut out = Vec::with_capacity(row * height);
+            for r in data.chunks(padded).take(height) {
+                out.extend_from_slice(&r[..row]);
+            }
+            out
+        })
+    }
+
+    /// The copied 32-bit texels (R32Uint ids), native byte order like the GPU's, tight rows.
+    pub fn read_u32s(&mut self, context: &RenderContext) -> Result<Vec<u32>> {
+        self.read_with(context, |data, row, padded, height| {
+            let mut out = vec![0u32; row * height / 4];
+            // Byte-wise copies into the u32 storage: the mapped slice itself may be unaligned.
+            remove_padding(data, row, padded, bytemuck::cast_slice_mut(&mut out[..]));
+            out
+        })
+    }
+
+    /// Waits for the mapping (polling only if the caller has not already waited for the
+    /// submission) and hands `take` the mapped bytes, the tight and padded row lengths and the
+    /// row count.
+    fn read_with<T>(
+        &mut self,
+        context: &RenderContext,
+        take: impl FnOnce(&[u8], usize, usize, usize) -> T,
+    ) -> Result<T> {
+        let (Some(buffer), Some(pending)) = (&self.buffer, self.pending.take()) else {
+            return Err(Error::Readback("nothing was copied".into()));
+        };
+        let receiver = pending
+            .mapped
+            .into_inner()
+            .unwrap_or_else(PoisonError::into_inner);
+        let mapped = match receiver.try_recv() {
+            Ok(result) => result,
+            Err(mpsc::TryRecvError::Empty) => {
+                context.wait()?;
+                // Another thread polling the same device may be running the callback now.
+                receiver
+                    .recv_timeout(MAP_TIMEOUT)
+                    .map_err(|_| Error::Readback("the buffer was not mapped in time".into()))?
+            }
+            Err(mpsc::TryRecvError::Disconnected) => {
+                return Err(Error::Readback("the map callback was dropped".into()))
+            }
+        };
+        mapped.map_err(|e| Error::Readback(e.to_string()))?;
+        let row = (pending.width * pending.bytes_per_pixel) as usize;
+        let padded = padded_bytes_per_row(pending.width, pending.bytes_per_pixel) as usize;
+        let height = pending.height as usize;
+        let taken = buffer
+            .get_mapped_range(..(padded * height) as u64)
+            .map(|view| take(&view, row, padded, height));
+        // Unmapped whatever happened, so the next copy finds the buffer idle.
+        buffer.unmap();
+        taken.map_err(|e| Error::Readback(e.to_string()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_are_padded_to_256_bytes_and_unpadded_back() {
+        assert_eq!(padded_bytes_per_row(1, 4), 256);
+        assert_eq!(padded_bytes_per_row(64, 4), 256);
+        assert_eq!(padded_bytes_per_row(65, 4), 512);
+        let padded: Vec<u8> = (0..2)
+            .flat_map(|r| (0..8).map(move |i| r * 10 + i))
+            .collect();
+        let mut tight = [0u8; 6];
+        remove_padding(&padded, 3, 8, &mut tight);
+        assert_eq!(tight, [0, 1, 2, 10, 11, 12]);
+        let mut whole = [0u8; 16];
+        remove_padding(&padded, 8, 8, &mut whole);
+        assert_eq!(whole[..], padded[..]);
+    }
+}

@@ -1,0 +1,356 @@
+//! The reference pass (`shaders/reference.wgsl`): depth of every visible mesh, pushed away by the
+//! depth bias, then every important edge as a line carrying its global id into an R32Uint image.
+
+use crate::frame::RenderOptions;
+use crate::lines::ObjectEdges;
+use crate::scene::Scene;
+
+use super::bindings::{Bindings, Layouts};
+use super::context::RenderContext;
+use super::gpu_data::EdgeInstance;
+use super::meshes::{MeshCache, POSITION_LAYOUT};
+use super::pipelines::{triangles, Cull};
+use super::readback::Readback;
+use crate::error::Result;
+
+pub(crate) const ID_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R32Uint;
+pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// Every culling a mesh can ask for; one depth pipeline each.
+const CULLS: [Cull; 3] = [None, Some(wgpu::Face::Back), Some(wgpu::Face::Front)];
+
+const EDGE_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
+    array_stride: size_of::<EdgeInstance>() as u64,
+    step_mode: wgpu::VertexStepMode::Instance,
+    attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Uint32],
+};
+
+/// The id and depth targets at the reference size.
+#[derive(Debug)]
+struct Targets {
+    ids: wgpu::Texture,
+    ids_view: wgpu::TextureView,
+    depth_view: wgpu::TextureView,
+}
+
+/// A range of edge instances drawn with one object's uniforms.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct EdgeRange {
+    object: usize,
+    instances: (u32, u32),
+}
+
+#[derive(Debug)]
+pub(crate) struct ReferencePass {
+    /// One per entry of [`CULLS`].
+    depth_pipelines: Vec<wgpu::RenderPipeline>,
+    edge_pipeline: wgpu::RenderPipeline,
+    targets: Option<Targets>,
+    edges: Option<wgpu::Buffer>,
+    /// Instance records and per-object ranges of the current frame.
+    records: Vec<EdgeInstance>,
+    ranges: Vec<EdgeRange>,
+    readback: Readback,
+}
+
+/// Whether the colour pass can start from the reference pass's depth: at the output's size
+/// the two passes project identically, and the reference depth, pushed away by a non-negative
+/// bias, is never nearer than the true front surface. Testing against it (`LessEqual`, with
+/// writes) rejects hidden fragments before they are shaded and leaves the image as it was.
+pub(crate) fn depth_is_reusable(options: &RenderOptions) -> bool {
+    options.reference_size() == (options.width, options.height) && options.depth_bias >= 0
+}
+
+pub(crate) fn depth_stencil(
+    bias: wgpu::DepthBiasState,
+    write: bool,
+    compare: wgpu::CompareFunction,
+) -> wgpu::DepthStencilState {
+    wgpu::DepthStencilState {
+        format: DEPTH_FORMAT,
+        depth_write_enabled: Some(write),
+        depth_compare: Some(compare),
+        stencil: Default::default(),
+        bias,
+    }
+}
+
+impl ReferencePass {
+    /// Builds the pipelines; the depth bias is part of the depth pipeline, so it is rebuilt by
+    /// [`ReferencePass::new`] when the options change it.
+    pub fn new(
+        context: &RenderContext,
+        layouts: &Layouts,
+        options: &RenderOptions,
+    ) -> Result<Self> {
+        let device = context.device();
+        let module = context.shader("reference")?;
+        let layout =
+            layouts.pipeline_layout(device, "reference", &[&layouts.frame, &layouts.object]);
+        let depth_pipeline = |cull: Cull| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("reference depth"),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("vs_depth"),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(POSITION_LAYOUT)],
+                },
+                primitive: triangles(cull),
+                depth_stencil: Some(depth_stencil(
+                    wgpu::DepthBiasState {
+                        constant: options.depth_bias,
+                        slope_scale: options.depth_bias_slope,
+                        clamp: 0.0,
+                    },
+                    true,
+                    wgpu::CompareFunction::Less,
+                )),
+                multisample: Default::default(),
+                fragment: None,
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let edge_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("reference edges"),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_edge"),
+                compilation_options: Default::default(),
+                buffers: &[Some(EDGE_LAYOUT)],
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::LineList,
+                ..Default::default()
+            },
+            depth_stencil: Some(depth_stencil(
+                Default::default(),
+                false,
+                wgpu::CompareFunction::LessEqual,
+            )),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_edge"),
+                compilation_options: Default::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: ID_FORMAT,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        Ok(Self {
+            depth_pipelines: CULLS.iter().map(|&c| depth_pipeline(c)).collect(),
+            edge_pipeline,
+            targets: None,
+            edges: None,
+            records: Vec::new(),
+            ranges: Vec::new(),
+            readback: Readback::default(),
+        })
+    }
+
+    fn ensure_targets(&mut self, device: &wgpu::Device, (width, height): (u32, u32)) {
+        let stale = self
+            .targets
+            .as_ref()
+            .is_none_or(|t| (t.ids.width(), t.ids.height()) != (width, height));
+        if stale {
+            let size = wgpu::Extent3d {
+                width,
+                height,
+                depth_or_array_layers: 1,
+            };
+            let texture = |label, format, usage| {
+                device.create_texture(&wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size,
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage,
+                    view_formats: &[],
+                })
+            };
+            let ids = texture(
+                "reference ids",
+                ID_FORMAT,
+                wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::COPY_SRC
+                    | wgpu::TextureUsages::TEXTURE_BINDING,
+            );
+            let depth = texture(
+                "reference depth",
+                DEPTH_FORMAT,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            );
+            self.targets = Some(Targets {
+                ids_view: ids.create_view(&Default::default()),
+                depth_view: depth.create_view(&Default::default()),
+                ids,
+            });
+        }
+    }
+
+    /// The id texture of the last frame, for the debug view.
+    pub fn ids_view(&self) -> Option<&wgpu::TextureView> {
+        self.targets.as_ref().map(|t| &t.ids_view)
+    }
+
+    /// The biased depth of the last frame, kept when [`ReferencePass::encode`] was asked to.
+    pub fn depth_view(&self) -> Option<&wgpu::TextureView> {
+        self.targets.as_ref().map(|t| &t.depth_view)
+    }
+
+    /// Fills the per-frame instance records: one per important edge of each object in `edges`,
+    /// end points in object space, id = id_offset + local edge + 1.
+    pub fn prepare(&mut self, context: &RenderContext, scene: &Scene, edges: &[ObjectEdges]) {
+        self.records.clear();
+        self.ranges.clear();
+        for e in edges {
+            let Some(object) = scene.objects.get(e.object as usize) else {
+                continue;
+            };
+            if !object.visible {
+                continue;
+            }
+            let positions = object.mesh.positions();
+            let graph = object.mesh.edges().edges();
+            let start = self.records.len() as u32;
+            for &local in &e.important.ids {
+                let Some(edge) = graph.get(local as usize) else {
+                    continue;
+                };
+                self.records.push(EdgeInstance {
+                    p0: positions[edge.v[0] as usize].to_array(),
+                    p1: positions[edge.v[1] as usize].to_array(),
+                    id: e.id_offset + local + 1,
+                });
+            }
+            let end = self.records.len() as u32;
+            if end > start {
+                self.ranges.push(EdgeRange {
+                    object: e.object as usize,
+                    instances: (start, end),
+                });
+            }
+        }
+        let bytes: &[u8] = bytemuck::cast_slice(&self.records);
+        let device = context.device();
+        if self
+            .edges
+            .as_ref()
+            .is_none_or(|b| b.size() < bytes.len() as u64)
+        {
+            self.edges = Some(device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("important edges"),
+                size: (bytes.len() as u64).next_power_of_two().max(1024),
+                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }));
+        }
+        if let (Some(buffer), false) = (&self.edges, bytes.is_empty()) {
+            context.queue().write_buffer(buffer, 0, bytes);
+        }
+    }
+
+    /// Records the depth and edge passes at the options' reference size and the copy of the
+    /// ids for readback, keeping the depth when the colour pass can start from it.
+    pub fn encode(
+        &mut self,
+        device: &wgpu::Device,
+        encoder: &mut wgpu::CommandEncoder,
+        scene: &Scene,
+        meshes: &MeshCache,
+        bindings: &Bindings,
+        options: &RenderOptions,
+    ) {
+        let keep_depth = depth_is_reusable(options);
+        self.ensure_targets(device, options.reference_size());
+        let Some(targets) = &self.targets else { return };
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("reference depth"),
+                color_attachments: &[],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &targets.depth_view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_bind_group(0, &bindings.frame, &[]);
+            for (index, object) in scene.objects.iter().enumerate() {
+                let Some(mesh) = meshes.get(&object.mesh).filter(|_| object.visible) else {
+                    continue;
+                };
+                let cull = CULLS.iter().position(|&c| c == mesh.cull).unwrap_or(0);
+                pass.set_pipeline(&self.depth_pipelines[cull]);
+                pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
+                pass.set_vertex_buffer(0, mesh.positions.slice(..));
+                pass.set_index_buffer(mesh.triangles.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+            }
+        }
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("reference edges"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &targets.ids_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &targets.depth_view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Load,
+                        store: if keep_depth {
+                            wgpu::StoreOp::Store
+                        } else {
+                            wgpu::StoreOp::Discard
+                        },
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            if let Some(edges) = &self.edges {
+                pass.set_pipeline(&self.edge_pipeline);
+                pass.set_bind_group(0, &bindings.frame, &[]);
+                pass.set_vertex_buffer(0, edges.slice(..));
+                for range in &self.ranges {
+                    pass.set_bind_group(
+                        1,
+                        &bindings.object,
+                        &[bindings.object_offset(range.object)],
+                    );
+                    pass.draw(0..2, range.instances.0..range.instances.1);
+                }
+            }
+        }
+        self.readback.copy(device, encoder, &targets.ids, 4);
+    }
+
+    /// Reads the ids copied by the last [`ReferencePass::encode`], after its submission.
+    pub fn read_ids(&mut self, context: &RenderContext) -> Result<Vec<u32>> {
+        self.readback.read_u32s(context)
+    }
+}

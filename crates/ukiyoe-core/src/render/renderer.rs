@@ -1,0 +1,726 @@
+//! The renderer: one frame is important edges → reference pass → readback → analysis → paper
+//! and colour pass → stroke pass → readback, with per-stage timings.
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use crate::camera::{Camera, PixelGrid};
+use crate::error::{Error, Result};
+use crate::frame::{Frame, RenderOptions, Timings};
+use crate::lines::{self, ObjectEdges};
+use crate::link::Polyline;
+use crate::scan::IdImage;
+use crate::scene::Scene;
+use crate::strips::Strips;
+use crate::style::{Brush, Fill, PatternSource};
+
+use super::bindings::{Bindings, Layouts};
+use super::colour::ColourPass;
+use super::context::{AdapterSummary, RenderContext};
+use super::debug_ids::DebugIdsPass;
+use super::meshes::MeshCache;
+use super::objects::{draw_order, frame_uniforms, object_uniforms};
+use super::paper::{self, PaperPass};
+use super::plain::PlainPass;
+use super::readback::Readback;
+use super::reference::{depth_is_reusable, ReferencePass, DEPTH_FORMAT};
+use super::strokes::StrokePass;
+
+/// The format of the offscreen image: sRGB-encoded values stored as they are.
+pub const OUTPUT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// What [`Renderer::render_to_texture`] draws.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DebugView {
+    /// The finished print.
+    #[default]
+    Print,
+    /// The reference image, one colour per edge id.
+    ReferenceIds,
+    /// Paper and strokes only, without the colour blocks.
+    PolylinesOnly,
+}
+
+/// How the paper (or background) gets under the print.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Ground {
+    /// A plain background: the render pass's clear.
+    Clear(wgpu::Color),
+    /// A copy of the cached paper sheet (a fullscreen draw costs as much as a frame on CPU
+    /// drivers; a copy is a memcpy).
+    Sheet,
+    /// The paper pass, for targets that cannot take the copy.
+    Draw,
+}
+
+fn srgb_to_linear(c: f32) -> f64 {
+    let c = c as f64;
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// The output colour and depth targets.
+#[derive(Debug)]
+struct OutputTargets {
+    colour: wgpu::Texture,
+    colour_view: wgpu::TextureView,
+    depth_view: wgpu::TextureView,
+}
+
+/// Renders scenes as ukiyo-e prints. Long-lived: pipelines, textures and mesh buffers are made
+/// once and reused by every frame.
+#[derive(Debug)]
+pub struct Renderer {
+    context: Arc<RenderContext>,
+    options: RenderOptions,
+    layouts: Layouts,
+    bindings: Bindings,
+    meshes: MeshCache,
+    reference: ReferencePass,
+    paper: PaperPass,
+    colour: ColourPass,
+    strokes: StrokePass,
+    plain: PlainPass,
+    debug_ids: DebugIdsPass,
+    output: Option<OutputTargets>,
+    /// The paper drawn once at the output size, copied under every frame.
+    sheet: Option<wgpu::Texture>,
+    /// This frame's visible objects, nearest first.
+    order: Vec<usize>,
+    output_readback: Readback,
+}
+
+fn ms_since(start: Instant) -> f64 {
+    start.elapsed().as_secs_f64() * 1000.0
+}
+
+/// Checks options against the device: both images must fit its largest texture.
+fn validate_for_device(options: &RenderOptions, max_side: u32) -> Result<()> {
+    options.validate()?;
+    let (rw, rh) = options.reference_size();
+    for (name, side) in [
+        ("width", options.width),
+        ("height", options.height),
+        ("reference width", rw),
+        ("reference height", rh),
+    ] {
+        if side > max_side {
+            return Err(Error::param(
+                name,
+                side,
+                format!("at most {max_side} pixels (this device's largest texture)"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+impl Renderer {
+    /// A renderer on its own context (see [`RenderContext::new`] for the adapter choice).
+    pub fn new(options: RenderOptions) -> Result<Self> {
+        options.validate()?;
+        Self::with_context(RenderContext::new()?, options)
+    }
+
+    /// A renderer on a shared context (the viewer's device).
+    pub fn with_context(context: Arc<RenderContext>, options: RenderOptions) -> Result<Self> {
+        validate_for_device(&options, context.summary().max_texture_side)?;
+        let ctx = Arc::clone(&context);
+        ctx.capture(|| {
+            let device = context.device();
+            let layouts = Layouts::new(device);
+            let bindings = Bindings::new(device, context.queue(), &layouts);
+            Ok(Self {
+                reference: ReferencePass::new(&context, &layouts, &options)?,
+                paper: PaperPass::new(&context, &layouts)?,
+                colour: ColourPass::new(&context, &layouts)?,
+                strokes: StrokePass::new(&context, &layouts)?,
+                plain: PlainPass::new(&context, &layouts)?,
+                debug_ids: DebugIdsPass::new(&context, &layouts)?,
+                layouts,
+                bindings,
+                meshes: MeshCache::default(),
+                output: None,
+                sheet: None,
+                order: Vec::new(),
+                output_readback: Readback::default(),
+                options,
+                context,
+            })
+        })
+    }
+
+    pub fn options(&self) -> &RenderOptions {
+        &self.options
+    }
+
+    /// Changes size, reference scale, paper, background or depth bias; targets follow on the
+    /// next frame.
+    pub fn set_options(&mut self, options: RenderOptions) -> Result<()> {
+        validate_for_device(&options, self.context.summary().max_texture_side)?;
+        let bias_changed = (options.depth_bias, options.depth_bias_slope)
+            != (self.options.depth_bias, self.options.depth_bias_slope);
+        if bias_changed {
+            let context = Arc::clone(&self.context);
+            self.reference =
+                context.capture(|| ReferencePass::new(&context, &self.layouts, &options))?;
+        }
+        self.options = options;
+        Ok(())
+    }
+
+    /// The adapter this renderer draws with.
+    pub fn adapter(&self) -> &AdapterSummary {
+        self.context.summary()
+    }
+
+    pub fn context(&self) -> &Arc<RenderContext> {
+        &self.context
+    }
+
+    /// How many meshes have GPU copies.
+    pub fn cached_meshes(&self) -> usize {
+        self.meshes.len()
+    }
+
+    fn output_grid(&self) -> PixelGrid {
+        PixelGrid {
+            width: self.options.width,
+            height: self.options.height,
+        }
+    }
+
+    fn reference_grid(&self) -> PixelGrid {
+        let (width, height) = self.options.reference_size();
+        PixelGrid { width, height }
+    }
+
+    fn ensure_output(&mut self) {
+        let (width, height) = (self.options.width, self.options.height);
+        if self
+            .output
+            .as_ref()
+            .is_some_and(|o| (o.colour.width(), o.colour.height()) == (width, height))
+        {
+            return;
+        }
+        let device = self.context.device();
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let texture = |label, format, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let colour = texture(
+            "output",
+            OUTPUT_FORMAT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::COPY_DST,
+        );
+        let depth = texture(
+            "output depth",
+            DEPTH_FORMAT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        self.output = Some(OutputTargets {
+            colour_view: colour.create_view(&Default::default()),
+            depth_view: depth.create_view(&Default::default()),
+            colour,
+        });
+    }
+
+    fn ground(
+        &self,
+        format: wgpu::TextureFormat,
+        target: &wgpu::TextureView,
+        debug: DebugView,
+    ) -> Ground {
+        if debug == DebugView::ReferenceIds {
+            return Ground::Clear(wgpu::Color::BLACK);
+        }
+        if !self.options.paper {
+            let [r, g, b] = self.options.background;
+            // Clear values are linear on sRGB targets.
+            let encode = |c: f32| {
+                if format.is_srgb() {
+                    srgb_to_linear(c)
+                } else {
+                    c as f64
+                }
+            };
+            return Ground::Clear(wgpu::Color {
+                r: encode(r),
+                g: encode(g),
+                b: encode(b),
+                a: 1.0,
+            });
+        }
+        // The sheet is drawn in the target's own format, so a copy moves the same bytes.
+        let texture = target.texture();
+        if texture.format() == format && texture.usage().contains(wgpu::TextureUsages::COPY_DST) {
+            Ground::Sheet
+        } else {
+            Ground::Draw
+        }
+    }
+
+    /// The paper sheet at the output size in `format`, drawn into `encoder` when new.
+    fn paper_sheet(
+        &mut self,
+        encoder: &mut wgpu::CommandEncoder,
+        format: wgpu::TextureFormat,
+    ) -> wgpu::Texture {
+        let (width, height) = (self.options.width, self.options.height);
+        if let Some(sheet) = self
+            .sheet
+            .as_ref()
+            .filter(|s| (s.width(), s.height(), s.format()) == (width, height, format))
+        {
+            return sheet.clone();
+        }
+        let sheet = self
+            .context
+            .device()
+            .create_texture(&wgpu::TextureDescriptor {
+                label: Some("paper sheet"),
+                size: wgpu::Extent3d {
+                    width,
+                    height,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                view_formats: &[],
+            });
+        {
+            let view = sheet.create_view(&Default::default());
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("paper sheet"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            self.paper.draw(
+                self.context.device(),
+                &mut pass,
+                format,
+                paper::ALONE,
+                &self.bindings.frame,
+            );
+        }
+        self.sheet = Some(sheet.clone());
+        sheet
+    }
+
+    /// Uploads what the frame needs: new meshes and user images, frame and object uniforms.
+    fn upload_scene(&mut self, scene: &Scene, camera: &Camera) -> Result<()> {
+        let device = self.context.device();
+        let queue = self.context.queue();
+        self.meshes.prepare(device, scene);
+        self.bindings.forget_dropped_images();
+        for object in scene.objects.iter().filter(|o| o.visible) {
+            if let Fill::Pattern {
+                source: PatternSource::Image(image),
+                ..
+            } = &object.colour.fill
+            {
+                self.bindings.prepare_user_image(
+                    device,
+                    queue,
+                    &self.layouts,
+                    "pattern image",
+                    image,
+                )?;
+            }
+            if let Brush::Image(image) = &object.lines.brush {
+                self.bindings.prepare_user_image(
+                    device,
+                    queue,
+                    &self.layouts,
+                    "brush image",
+                    image,
+                )?;
+            }
+        }
+        self.bindings
+            .write_frame(queue, &frame_uniforms(scene, camera, &self.options));
+        let (output, reference) = (self.output_grid(), self.reference_grid());
+        let objects: Vec<_> = scene
+            .objects
+            .iter()
+            .map(|o| object_uniforms(o, &scene.lights, camera, output, reference))
+            .collect();
+        self.bindings
+            .write_objects(device, queue, &self.layouts, &objects);
+        self.order = draw_order(scene, camera);
+        Ok(())
+    }
+
+    /// The reference stage: draws and reads back the id image.
+    fn reference_stage(
+        &mut self,
+        scene: &Scene,
+        edges: &[ObjectEdges],
+        timings: &mut Timings,
+    ) -> Result<IdImage> {
+        let start = Instant::now();
+        self.reference.prepare(&self.context, scene, edges);
+        let device = self.context.device();
+        let mut encoder = device.create_command_encoder(&Default::default());
+        self.reference.encode(
+            device,
+            &mut encoder,
+            scene,
+            &self.meshes,
+            &self.bindings,
+            &self.options,
+        );
+        let size = self.options.reference_size();
+        self.context.queue().submit([encoder.finish()]);
+        self.context.wait()?;
+        timings.reference = ms_since(start);
+
+        let start = Instant::now();
+        let ids = self.reference.read_ids(&self.context)?;
+        let image = IdImage::new(size.0, size.1, ids)?;
+        timings.reference_readback = ms_since(start);
+        Ok(image)
+    }
+
+    /// Important edges, uploads, the reference stage and the analysis.
+    fn line_art(
+        &mut self,
+        scene: &Scene,
+        camera: &Camera,
+        timings: &mut Timings,
+    ) -> Result<(IdImage, lines::LineArt)> {
+        let start = Instant::now();
+        let edges = lines::scene_important_edges(scene, camera)?;
+        timings.important_edges = ms_since(start);
+        self.upload_scene(scene, camera)?;
+        let ids = self.reference_stage(scene, &edges, timings)?;
+        let art = lines::analyse(scene, camera, &edges, &ids, self.output_grid(), timings)?;
+        Ok((ids, art))
+    }
+
+    /// Paper and colour blocks (or the debug view) into `target`, then the strokes over them;
+    /// copies the result for readback when `readback` is set (the offscreen target only).
+    #[allow(clippy::too_many_arguments)]
+    fn draw_print(
+        &mut self,
+        scene: &Scene,
+        strips: &Strips,
+        target: &wgpu::TextureView,
+        format: wgpu::TextureFormat,
+        debug: DebugView,
+        readback: bool,
+        timings: &mut Timings,
+    ) -> Result<()> {
+        self.ensure_output();
+        let context = Arc::clone(&self.context);
+        let device = context.device();
+        let (output_depth, output_colour) = match &self.output {
+            Some(o) => (o.depth_view.clone(), o.colour.clone()),
+            None => return Err(Error::Device("no output targets".into())),
+        };
+        let reference_depth = self
+            .reference
+            .depth_view()
+            .filter(|_| depth_is_reusable(&self.options))
+            .cloned();
+        let (depth_view, depth_load) = match &reference_depth {
+            Some(view) => (view, wgpu::LoadOp::Load),
+            None => (&output_depth, wgpu::LoadOp::Clear(1.0)),
+        };
+
+        let start = Instant::now();
+        let mut encoder = device.create_command_encoder(&Default::default());
+        let ground = self.ground(format, target, debug);
+        if ground == Ground::Sheet {
+            let sheet = self.paper_sheet(&mut encoder, format);
+            encoder.copy_texture_to_texture(
+                sheet.as_image_copy(),
+                target.texture().as_image_copy(),
+                sheet.size(),
+            );
+        }
+        {
+            let depth =
+                (debug == DebugView::Print).then_some(wgpu::RenderPassDepthStencilAttachment {
+                    view: depth_view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: depth_load,
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                });
+            let load = match ground {
+                Ground::Clear(colour) => wgpu::LoadOp::Clear(colour),
+                Ground::Sheet => wgpu::LoadOp::Load,
+                Ground::Draw => wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+            };
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("paper and colour"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: target,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load,
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: depth,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            if ground == Ground::Draw {
+                let variant = match debug {
+                    DebugView::Print => paper::WITH_DEPTH,
+                    _ => paper::ALONE,
+                };
+                self.paper
+                    .draw(device, &mut pass, format, variant, &self.bindings.frame);
+            }
+            match debug {
+                DebugView::Print => self.colour.draw(
+                    device,
+                    &mut pass,
+                    format,
+                    scene,
+                    &self.order,
+                    &self.meshes,
+                    &self.bindings,
+                ),
+                DebugView::PolylinesOnly => {}
+                DebugView::ReferenceIds => {
+                    let ids = self
+                        .reference
+                        .ids_view()
+                        .ok_or_else(|| Error::Device("no reference image".into()))?;
+                    let group = DebugIdsPass::bind_ids(device, &self.layouts, ids);
+                    self.debug_ids.draw(
+                        device,
+                        &mut pass,
+                        format,
+                        &self.bindings.frame,
+                        (&self.bindings.object, 0),
+                        &group,
+                    );
+                }
+            }
+        }
+        context.queue().submit([encoder.finish()]);
+        context.wait()?;
+        timings.colour = ms_since(start);
+
+        let start = Instant::now();
+        self.strokes.prepare(&context, scene, strips);
+        let mut encoder = device.create_command_encoder(&Default::default());
+        if debug != DebugView::ReferenceIds {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("strokes"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: target,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Load,
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            self.strokes
+                .draw(device, &mut pass, format, scene, &self.bindings);
+        }
+        if readback {
+            self.output_readback
+                .copy(device, &mut encoder, &output_colour, 4);
+        }
+        context.queue().submit([encoder.finish()]);
+        context.wait()?;
+        timings.strokes = ms_since(start);
+        Ok(())
+    }
+
+    /// Renders one frame and reads it back. `keep_ids` also returns the reference image.
+    pub fn render_frame(
+        &mut self,
+        scene: &Scene,
+        camera: &Camera,
+        keep_ids: bool,
+    ) -> Result<Frame> {
+        let context = Arc::clone(&self.context);
+        context.capture(|| {
+            let total = Instant::now();
+            let mut timings = Timings::default();
+            let (ids, art) = self.line_art(scene, camera, &mut timings)?;
+            self.ensure_output();
+            let target = match &self.output {
+                Some(o) => o.colour_view.clone(),
+                None => return Err(Error::Device("no output targets".into())),
+            };
+            self.draw_print(
+                scene,
+                &art.strips,
+                &target,
+                OUTPUT_FORMAT,
+                DebugView::Print,
+                true,
+                &mut timings,
+            )?;
+            let start = Instant::now();
+            let image = self.output_readback.read_bytes(&self.context)?;
+            timings.final_readback = ms_since(start);
+            timings.total = ms_since(total);
+            Ok(Frame {
+                width: self.options.width,
+                height: self.options.height,
+                image,
+                ids: keep_ids.then_some(ids),
+                polylines: art.polylines,
+                timings,
+            })
+        })
+    }
+
+    /// The reference stage alone: the id image of the scene's visible important edges.
+    pub fn reference_image(&mut self, scene: &Scene, camera: &Camera) -> Result<IdImage> {
+        let context = Arc::clone(&self.context);
+        context.capture(|| {
+            let mut timings = Timings::default();
+            let edges = lines::scene_important_edges(scene, camera)?;
+            self.upload_scene(scene, camera)?;
+            self.reference_stage(scene, &edges, &mut timings)
+        })
+    }
+
+    /// The baseline: every visible object Lambert-shaded in its colour over the background,
+    /// read back as RGBA8 rows.
+    pub fn render_plain(&mut self, scene: &Scene, camera: &Camera) -> Result<Vec<u8>> {
+        let context = Arc::clone(&self.context);
+        context.capture(|| {
+            scene.validate()?;
+            camera.validate()?;
+            self.upload_scene(scene, camera)?;
+            self.ensure_output();
+            let device = context.device();
+            let Some(output) = &self.output else {
+                return Err(Error::Device("no output targets".into()));
+            };
+            let [r, g, b] = self.options.background.map(f64::from);
+            let mut encoder = device.create_command_encoder(&Default::default());
+            {
+                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("plain"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &output.colour_view,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                        view: &output.depth_view,
+                        depth_ops: Some(wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(1.0),
+                            store: wgpu::StoreOp::Discard,
+                        }),
+                        stencil_ops: None,
+                    }),
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                self.plain.draw(
+                    device,
+                    &mut pass,
+                    OUTPUT_FORMAT,
+                    scene,
+                    &self.order,
+                    &self.meshes,
+                    &self.bindings,
+                );
+            }
+            self.output_readback
+                .copy(device, &mut encoder, &output.colour, 4);
+            context.queue().submit([encoder.finish()]);
+            self.output_readback.read_bytes(&context)
+        })
+    }
+
+    /// The same frame drawn into the viewer's `target` (of `format`, the options' size), with
+    /// no final readback. Returns the polylines and timings.
+    pub fn render_to_texture(
+        &mut self,
+        scene: &Scene,
+        camera: &Camera,
+        target: &wgpu::TextureView,
+        format: wgpu::TextureFormat,
+        debug: DebugView,
+    ) -> Result<(Vec<Polyline>, Timings)> {
+        let size = target.texture().size();
+        if (size.width, size.height) != (self.options.width, self.options.height) {
+            return Err(Error::param(
+                "target",
+                format!("{}x{}", size.width, size.height),
+                format!(
+                    "the renderer's size {}x{} (call set_options after a resize)",
+                    self.options.width, self.options.height
+                ),
+            ));
+        }
+        let context = Arc::clone(&self.context);
+        context.capture(|| {
+            let total = Instant::now();
+            let mut timings = Timings::default();
+            let (_, art) = self.line_art(scene, camera, &mut timings)?;
+            self.draw_print(
+                scene,
+                &art.strips,
+                target,
+                format,
+                debug,
+                false,
+                &mut timings,
+            )?;
+            timings.total = ms_since(total);
+            Ok((art.polylines, timings))
+        })
+    }
+}

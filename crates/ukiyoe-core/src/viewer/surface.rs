@@ -1,0 +1,416 @@
+//! The window's GPU side: a wgpu surface on the winit window, an adapter that can present to
+//! it, the shared [`RenderContext`] built on that adapter, and one [`Renderer`] drawing each
+//! frame straight into the surface texture (no CPU copy). A screenshot copies the presented
+//! texture back before it is shown.
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use winit::event_loop::OwnedDisplayHandle;
+use winit::window::Window;
+
+use crate::camera::Camera;
+use crate::error::{Error, Result};
+use crate::frame::RenderOptions;
+use crate::render::{DebugView, RenderContext, Renderer, ADAPTER_ENV};
+use crate::scene::Scene;
+
+use super::stats::FrameTimes;
+
+/// One presented frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Presented {
+    pub times: FrameTimes,
+    /// The frame's RGBA8 pixels (top row first), when a capture was asked for.
+    pub capture: Option<Vec<u8>>,
+}
+
+/// Owns the surface and the renderer for one window. Dropping it releases the GPU.
+pub struct Presenter {
+    // Dropped before the window it draws on (fields drop in order, and the window is
+    // dropped by the caller after this).
+    renderer: Renderer,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    context: Arc<RenderContext>,
+    /// The surface can be copied from (screenshots of the presented pixels).
+    copyable: bool,
+}
+
+impl std::fmt::Debug for Presenter {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Presenter")
+            .field("context", &self.context)
+            .field("format", &self.config.format)
+            .field("present_mode", &self.config.present_mode)
+            .finish_non_exhaustive()
+    }
+}
+
+fn ms_since(start: Instant) -> f64 {
+    start.elapsed().as_secs_f64() * 1000.0
+}
+
+fn describe(info: &wgpu::AdapterInfo) -> String {
+    format!("{} ({:?}, {:?})", info.name, info.backend, info.device_type)
+}
+
+/// The adapters that can present to `surface`, best first (real GPUs, then CPU rasterisers),
+/// narrowed to names containing `UKIYOE_ADAPTER` when that is set.
+fn presentable_adapters(
+    instance: &wgpu::Instance,
+    surface: &wgpu::Surface<'_>,
+) -> Result<Vec<wgpu::Adapter>> {
+    let mut adapters = pollster::block_on(instance.enumerate_adapters(wgpu::Backends::all()));
+    adapters.sort_by_key(|a| {
+        let info = a.get_info();
+        let device = match info.device_type {
+            wgpu::DeviceType::DiscreteGpu => 0,
+            wgpu::DeviceType::IntegratedGpu => 1,
+            wgpu::DeviceType::VirtualGpu => 2,
+            wgpu::DeviceType::Other => 3,
+            wgpu::DeviceType::Cpu => 4,
+        };
+        let backend = u8::from(info.backend == wgpu::Backend::Gl);
+        (device, backend)
+    });
+    let found: Vec<String> = adapters.iter().map(|a| describe(&a.get_info())).collect();
+    let wanted = std::env::var(ADAPTER_ENV)
+        .ok()
+        .map(|w| w.trim().to_lowercase())
+        .filter(|w| !w.is_empty());
+    let chosen: Vec<wgpu::Adapter> = adapters
+        .into_iter()
+        .filter(|a| a.is_surface_supported(surface))
+        .filter(|a| {
+            wanted
+                .as_ref()
+                .is_none_or(|w| a.get_info().name.to_lowercase().contains(w))
+        })
+        .collect();
+    if chosen.is_empty() {
+        let found = if found.is_empty() {
+            "no adapters at all".to_string()
+        } else {
+            format!("found {}", found.join(", "))
+        };
+        let filter = wanted.map_or(String::new(), |w| {
+            format!(" named like {ADAPTER_ENV}={w:?}")
+        });
+        return Err(Error::NoAdapter {
+            tried: format!("none{filter} can present to the window; {found}"),
+        });
+    }
+    Ok(chosen)
+}
+
+/// The same limits as the renderer's own device (`render/context.rs`): downlevel-safe, raised
+/// to the adapter's texture size.
+fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
+    wgpu::DeviceDescriptor {
+        label: Some("ukiyoe viewer"),
+        required_features: wgpu::Features::empty(),
+        required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+        ..Default::default()
+    }
+}
+
+/// Copies a 4-byte-per-pixel texture back to tight rows, top row first.
+fn read_rgba8(context: &RenderContext, texture: &wgpu::Texture) -> Result<Vec<u8>> {
+    let device = context.device();
+    let (width, height) = (texture.width(), texture.height());
+    let row = width * 4;
+    let padded =
+        row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let size = padded as u64 * height as u64;
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("viewer screenshot"),
+        size,
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("viewer screenshot"),
+    });
+    encoder.copy_texture_to_buffer(
+        texture.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded),
+                rows_per_image: Some(height),
+            },
+        },
+        texture.size(),
+    );
+    context.queue().submit([encoder.finish()]);
+    let (sender, receiver) = std::sync::mpsc::channel();
+    buffer.map_async(wgpu::MapMode::Read, .., move |result| {
+        // The receiver outlives the wait below.
+        let _ = sender.send(result);
+    });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| Error::Readback(format!("waiting for the screenshot copy: {e}")))?;
+    receiver
+        .try_recv()
+        .map_err(|_| Error::Readback("the screenshot map callback did not run".into()))?
+        .map_err(|e| Error::Readback(e.to_string()))?;
+    let view = buffer
+        .get_mapped_range(..)
+        .map_err(|e| Error::Readback(e.to_string()))?;
+    let mut tight = Vec::with_capacity(row as usize * height as usize);
+    for line in view.chunks(padded as usize).take(height as usize) {
+        tight.extend_from_slice(&line[..row as usize]);
+    }
+    Ok(tight)
+}
+
+/// Fifo waits for the display; without vsync, Immediate (else Mailbox) does not. Fifo is
+/// the fallback every surface supports.
+fn present_mode(vsync: bool, offered: &[wgpu::PresentMode]) -> wgpu::PresentMode {
+    use wgpu::PresentMode as M;
+    let wanted: &[M] = if vsync {
+        &[M::Fifo]
+    } else {
+        &[M::Immediate, M::Mailbox]
+    };
+    wanted
+        .iter()
+        .copied()
+        .find(|m| offered.contains(m))
+        .unwrap_or(M::Fifo)
+}
+
+/// Non-sRGB 8-bit formats first: the renderer writes sRGB-encoded values, so these show the
+/// same bytes as an off-screen render; sRGB formats are decoded by the renderer and encoded
+/// again by the hardware, which may round differently.
+fn choose_format(formats: &[wgpu::TextureFormat]) -> Option<wgpu::TextureFormat> {
+    use wgpu::TextureFormat as F;
+    [
+        F::Bgra8Unorm,
+        F::Rgba8Unorm,
+        F::Bgra8UnormSrgb,
+        F::Rgba8UnormSrgb,
+    ]
+    .into_iter()
+    .find(|f| formats.contains(f))
+}
+
+impl Presenter {
+    /// Opens the GPU for `window`: instance, surface, a presentable adapter, device, renderer.
+    pub fn new(
+        window: Arc<Window>,
+        display: OwnedDisplayHandle,
+        options: RenderOptions,
+        vsync: bool,
+    ) -> Result<Self> {
+        let instance = wgpu::Instance::new(
+            wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(display)),
+        );
+        let surface = instance.create_surface(window).map_err(|e| {
+            Error::Display(format!("cannot create a GPU surface on the window: {e}"))
+        })?;
+        let mut failures = Vec::new();
+        for adapter in presentable_adapters(&instance, &surface)? {
+            let info = adapter.get_info();
+            match pollster::block_on(adapter.request_device(&device_descriptor(&adapter))) {
+                Ok((device, queue)) => {
+                    let context = RenderContext::from_wgpu(instance, adapter, device, queue);
+                    return Self::with_context(context, surface, options, vsync);
+                }
+                Err(e) => failures.push(format!("{}: {e}", describe(&info))),
+            }
+        }
+        Err(Error::NoAdapter {
+            tried: format!("could not open {}", failures.join("; ")),
+        })
+    }
+
+    fn with_context(
+        context: Arc<RenderContext>,
+        surface: wgpu::Surface<'static>,
+        options: RenderOptions,
+        vsync: bool,
+    ) -> Result<Self> {
+        let caps = surface.get_capabilities(context.adapter());
+        let format = choose_format(&caps.formats).ok_or_else(|| {
+            Error::Display(format!(
+                "the window offers no 8-bit RGBA/BGRA format (it offers {:?})",
+                caps.formats
+            ))
+        })?;
+        let copyable = caps.usages.contains(wgpu::TextureUsages::COPY_SRC);
+        let mut usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        if copyable {
+            usage |= wgpu::TextureUsages::COPY_SRC;
+        }
+        let config = wgpu::SurfaceConfiguration {
+            usage,
+            format,
+            width: options.width,
+            height: options.height,
+            present_mode: present_mode(vsync, &caps.present_modes),
+            desired_maximum_frame_latency: 2,
+            alpha_mode: caps
+                .alpha_modes
+                .first()
+                .copied()
+                .unwrap_or(wgpu::CompositeAlphaMode::Auto),
+            view_formats: Vec::new(),
+            color_space: wgpu::SurfaceColorSpace::Auto,
+        };
+        let renderer = Renderer::with_context(Arc::clone(&context), options)?;
+        context.capture(|| {
+            surface.configure(context.device(), &config);
+            Ok(())
+        })?;
+        Ok(Self {
+            renderer,
+            surface,
+            config,
+            context,
+            copyable,
+        })
+    }
+
+    /// Name, backend and driver of the adapter in use.
+    pub fn adapter_name(&self) -> String {
+        let s = self.context.summary();
+        format!("{} ({}, {})", s.name, s.backend, s.driver)
+    }
+
+    /// The present mode wgpu resolved the vsync choice to.
+    pub fn present_mode(&self) -> wgpu::PresentMode {
+        self.config.present_mode
+    }
+
+    /// Changes the render options; a new size also resizes the surface.
+    pub fn set_options(&mut self, options: RenderOptions) -> Result<()> {
+        let resized = (options.width, options.height) != (self.config.width, self.config.height);
+        self.renderer.set_options(options)?;
+        if resized {
+            self.config.width = options.width;
+            self.config.height = options.height;
+            self.configure()?;
+        }
+        Ok(())
+    }
+
+    fn configure(&self) -> Result<()> {
+        self.context.capture(|| {
+            self.surface.configure(self.context.device(), &self.config);
+            Ok(())
+        })
+    }
+
+    /// Renders one frame into the surface and presents it, copying it back first when
+    /// `capture` is set. `None` when the surface had no texture to give this time (occluded,
+    /// timed out, or outdated and now reconfigured); the caller simply tries the next frame.
+    pub fn present(
+        &mut self,
+        window: &Window,
+        scene: &Scene,
+        camera: &Camera,
+        debug: DebugView,
+        capture: bool,
+    ) -> Result<Option<Presented>> {
+        let acquire = Instant::now();
+        let (texture, suboptimal) = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t) => (t, false),
+            wgpu::CurrentSurfaceTexture::Suboptimal(t) => (t, true),
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
+                return Ok(None)
+            }
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                self.configure()?;
+                return Ok(None);
+            }
+            wgpu::CurrentSurfaceTexture::Validation => {
+                return Err(Error::Device(
+                    "the window surface refused to give a texture".into(),
+                ))
+            }
+        };
+        let acquire_ms = ms_since(acquire);
+        let view = texture
+            .texture
+            .create_view(&wgpu::TextureViewDescriptor::default());
+        let (_, timings) =
+            self.renderer
+                .render_to_texture(scene, camera, &view, self.config.format, debug)?;
+        let capture = if capture {
+            Some(self.capture(&texture.texture, scene, camera)?)
+        } else {
+            None
+        };
+        let present = Instant::now();
+        window.pre_present_notify();
+        self.context.queue().present(texture);
+        let present_ms = ms_since(present);
+        if suboptimal {
+            self.configure()?;
+        }
+        Ok(Some(Presented {
+            times: FrameTimes {
+                render: timings,
+                acquire: acquire_ms,
+                present: present_ms,
+            },
+            capture,
+        }))
+    }
+
+    /// The pixels of the frame just drawn into `texture`, as RGBA8. Surfaces that cannot be
+    /// copied from get an off-screen render of the same view instead.
+    fn capture(
+        &mut self,
+        texture: &wgpu::Texture,
+        scene: &Scene,
+        camera: &Camera,
+    ) -> Result<Vec<u8>> {
+        if !self.copyable {
+            return Ok(self.renderer.render_frame(scene, camera, false)?.image);
+        }
+        let context = Arc::clone(&self.context);
+        let mut pixels = context.capture(|| read_rgba8(&context, texture))?;
+        if matches!(
+            self.config.format,
+            wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+        ) {
+            for px in pixels.chunks_exact_mut(4) {
+                px.swap(0, 2);
+            }
+        }
+        Ok(pixels)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use wgpu::PresentMode as M;
+    use wgpu::TextureFormat as F;
+
+    #[test]
+    fn vsync_off_prefers_immediate_then_mailbox() {
+        assert_eq!(
+            present_mode(false, &[M::Fifo, M::Mailbox, M::Immediate]),
+            M::Immediate
+        );
+        assert_eq!(present_mode(false, &[M::Fifo, M::Mailbox]), M::Mailbox);
+        assert_eq!(present_mode(false, &[M::Fifo]), M::Fifo);
+        assert_eq!(present_mode(true, &[M::Immediate, M::Fifo]), M::Fifo);
+    }
+
+    #[test]
+    fn unorm_formats_come_before_srgb_ones() {
+        assert_eq!(
+            choose_format(&[F::Bgra8UnormSrgb, F::Rgba8Unorm]),
+            Some(F::Rgba8Unorm)
+        );
+        assert_eq!(choose_format(&[F::Bgra8UnormSrgb]), Some(F::Bgra8UnormSrgb));
+        assert_eq!(choose_format(&[F::Rgba16Float]), None);
+    }
+}

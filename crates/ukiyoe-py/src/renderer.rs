@@ -1,0 +1,218 @@
+//! The GPU renderer: one device per `Renderer`, every render call made without the GIL.
+
+use std::sync::{Mutex, PoisonError};
+
+use numpy::{PyArray2, PyArray3};
+use pyo3::prelude::*;
+use ukiyoe_core::frame::RenderOptions;
+use ukiyoe_core::render::Renderer;
+use ukiyoe_core::style::Rgb;
+
+use crate::convert::{
+    id_array, polylines_out, rgba_array, timings_out, CameraDesc, PolylineOut, SceneDesc,
+    TimingsOut,
+};
+use crate::error::{guard, BindResult};
+
+fn render_options(
+    width: u32,
+    height: u32,
+    reference_scale: f32,
+    paper: bool,
+    background: Rgb,
+    depth_bias: i32,
+    depth_bias_slope: f32,
+) -> RenderOptions {
+    RenderOptions {
+        width,
+        height,
+        reference_scale,
+        paper,
+        background,
+        depth_bias,
+        depth_bias_slope,
+    }
+}
+
+/// Checks renderer options (sizes, reference scale, colours) without opening a device.
+#[pyfunction]
+pub fn validate_render_options(
+    width: u32,
+    height: u32,
+    reference_scale: f32,
+    paper: bool,
+    background: Rgb,
+    depth_bias: i32,
+    depth_bias_slope: f32,
+) -> PyResult<()> {
+    let options = render_options(
+        width,
+        height,
+        reference_scale,
+        paper,
+        background,
+        depth_bias,
+        depth_bias_slope,
+    );
+    Ok(guard(|| options.validate())?)
+}
+
+/// The adapter a renderer runs on: (name, backend, driver, driver_info, device_type,
+/// max_texture_side).
+type AdapterOut = (String, String, String, String, String, u32);
+
+/// One rendered frame: (image (h, w, 4) uint8, ids (h', w') uint32 or None, polylines,
+/// timings as (stage, ms) pairs).
+type FrameOut<'py> = (
+    Bound<'py, PyArray3<u8>>,
+    Option<Bound<'py, PyArray2<u32>>>,
+    Vec<PolylineOut<'py>>,
+    TimingsOut,
+);
+
+/// A GPU renderer. Calls from several threads take turns; none holds the GIL while it
+/// renders.
+#[pyclass(name = "Renderer", module = "ukiyoe._ukiyoe", frozen)]
+pub struct PyRenderer {
+    inner: Mutex<Renderer>,
+}
+
+impl PyRenderer {
+    /// Runs a core call on the renderer, catching panics.
+    fn with<T>(&self, call: impl FnOnce(&mut Renderer) -> ukiyoe_core::Result<T>) -> BindResult<T> {
+        // A panic is caught inside the lock, so the mutex is never poisoned by one.
+        let mut renderer = self.inner.lock().unwrap_or_else(PoisonError::into_inner);
+        guard(|| call(&mut renderer))
+    }
+}
+
+#[pymethods]
+impl PyRenderer {
+    #[new]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        width: u32,
+        height: u32,
+        reference_scale: f32,
+        paper: bool,
+        background: Rgb,
+        depth_bias: i32,
+        depth_bias_slope: f32,
+    ) -> PyResult<Self> {
+        let options = render_options(
+            width,
+            height,
+            reference_scale,
+            paper,
+            background,
+            depth_bias,
+            depth_bias_slope,
+        );
+        let renderer = py.detach(|| guard(|| Renderer::new(options)))?;
+        Ok(Self {
+            inner: Mutex::new(renderer),
+        })
+    }
+
+    /// Changes the options, keeping the device and the uploaded meshes.
+    #[allow(clippy::too_many_arguments)]
+    fn set_options(
+        &self,
+        py: Python<'_>,
+        width: u32,
+        height: u32,
+        reference_scale: f32,
+        paper: bool,
+        background: Rgb,
+        depth_bias: i32,
+        depth_bias_slope: f32,
+    ) -> PyResult<()> {
+        let options = render_options(
+            width,
+            height,
+            reference_scale,
+            paper,
+            background,
+            depth_bias,
+            depth_bias_slope,
+        );
+        Ok(py.detach(|| self.with(|r| r.set_options(options)))?)
+    }
+
+    /// (name, backend, driver, driver_info, device_type, max_texture_side).
+    #[getter]
+    fn adapter(&self) -> PyResult<AdapterOut> {
+        let a = self.with(|r| Ok(r.adapter().clone()))?;
+        Ok((
+            a.name,
+            a.backend,
+            a.driver,
+            a.driver_info,
+            a.device_type,
+            a.max_texture_side,
+        ))
+    }
+
+    /// (width, height) of the reference id image.
+    #[getter]
+    fn reference_size(&self) -> PyResult<(u32, u32)> {
+        Ok(self.with(|r| Ok(r.options().reference_size()))?)
+    }
+
+    /// Renders one frame of a scene description seen by a camera description.
+    fn render_frame<'py>(
+        &self,
+        py: Python<'py>,
+        scene: SceneDesc<'py>,
+        camera: CameraDesc,
+        keep_ids: bool,
+    ) -> PyResult<FrameOut<'py>> {
+        let scene = scene.into_core()?;
+        let camera = guard(|| camera.to_core())?;
+        let frame = py.detach(|| self.with(|r| r.render_frame(&scene, &camera, keep_ids)))?;
+        Ok((
+            rgba_array(py, frame.width, frame.height, frame.image)?,
+            frame.ids.map(|ids| id_array(py, ids)).transpose()?,
+            polylines_out(py, &frame.polylines)?,
+            timings_out(&frame.timings),
+        ))
+    }
+
+    /// The reference pass alone: the (h, w) uint32 id image.
+    fn reference_image<'py>(
+        &self,
+        py: Python<'py>,
+        scene: SceneDesc<'py>,
+        camera: CameraDesc,
+    ) -> PyResult<Bound<'py, PyArray2<u32>>> {
+        let scene = scene.into_core()?;
+        let camera = guard(|| camera.to_core())?;
+        let ids = py.detach(|| self.with(|r| r.reference_image(&scene, &camera)))?;
+        id_array(py, ids)
+    }
+
+    /// The plain Lambert render alone (the baseline): (h, w, 4) uint8.
+    fn render_plain<'py>(
+        &self,
+        py: Python<'py>,
+        scene: SceneDesc<'py>,
+        camera: CameraDesc,
+    ) -> PyResult<Bound<'py, PyArray3<u8>>> {
+        let scene = scene.into_core()?;
+        let camera = guard(|| camera.to_core())?;
+        let (width, height, image) = py.detach(|| {
+            self.with(|r| {
+                let image = r.render_plain(&scene, &camera)?;
+                Ok((r.options().width, r.options().height, image))
+            })
+        })?;
+        rgba_array(py, width, height, image)
+    }
+}
+
+/// Every adapter this machine offers, best first, as "name (backend, device type)".
+#[pyfunction]
+pub fn list_adapters(py: Python<'_>) -> PyResult<Vec<String>> {
+    Ok(py.detach(|| guard(|| Ok(ukiyoe_core::render::list_adapters())))?)
+}

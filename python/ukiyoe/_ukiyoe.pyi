@@ -1,0 +1,268 @@
+"""Native core of ukiyoe (private: use the ``ukiyoe`` package).
+
+Scenes, cameras and styles cross as plain tuples built by the Python package in one place
+each (``Scene._native``, ``Camera._native``, the styles' ``_native``); arrays cross as
+C-contiguous numpy arrays.
+"""
+
+from typing import Literal, final
+
+import numpy as np
+import numpy.typing as npt
+
+__all__ = [
+    "analyse",
+    "important_edges",
+    "link",
+    "max_edge_id",
+    "scan",
+    "strips",
+    "trace",
+    "fit_camera",
+    "project_points",
+    "validate_camera",
+    "_raise_for_test",
+    "list_adapters",
+    "validate_render_options",
+    "Renderer",
+    "scene_bounds",
+    "validate_colour_style",
+    "validate_line_style",
+    "validate_scene",
+    "Mesh",
+    "show",
+    "__version__",
+]
+
+__version__: str
+
+_Vec3 = tuple[float, float, float]
+_RGB = tuple[float, float, float]
+
+_CameraDesc = tuple[_Vec3, _Vec3, _Vec3, bool, float, float, float]
+"""(eye, target, up, orthographic, fov_y_deg or height, near, far)."""
+
+_FillDesc = (
+    tuple[Literal["flat"]]
+    | tuple[Literal["pattern"], str | npt.NDArray[np.uint8], _RGB, float]
+    | tuple[Literal["bokashi1"], _RGB, float, float, float, float]
+    | tuple[Literal["bokashi2"], Literal["gouraud", "phong"], _RGB]
+)
+"""("flat",) | ("pattern", name or (h, w, 4) uint8 motif, ink, scale) |
+("bokashi1", shade, strength_mod, offset, rate, view_mod) | ("bokashi2", shading, shade)."""
+
+_ColourDesc = tuple[_RGB, _FillDesc, tuple[float, float]]
+"""(colour, fill, (noise strength, noise scale))."""
+
+_LineDesc = tuple[
+    bool,
+    _RGB,
+    npt.NDArray[np.uint8] | None,
+    tuple[bool, bool, bool],
+    float,
+    int,
+    int,
+    int,
+    float,
+    float,
+    float,
+    float,
+]
+"""(enabled, ink, brush or None, (boundaries, creases, silhouettes), crease_angle_deg,
+search_width_px, max_misses, link_depth, max_link_angle_deg, stroke_width_px, min_length_px,
+scale_limit)."""
+
+_ObjectDesc = tuple[Mesh, tuple[float, ...], _ColourDesc, _LineDesc, bool]
+"""(mesh, 16 floats of the row-major object-to-world matrix, colour block, keyblock,
+visible)."""
+
+_SceneDesc = tuple[list[_ObjectDesc], list[tuple[_Vec3, float]]]
+"""(objects, lights as (position, strength))."""
+
+_PolylineOut = tuple[int, npt.NDArray[np.float32], npt.NDArray[np.uint32]]
+"""(object index, (k, 2) float32 points, (m,) uint32 global edge ids)."""
+
+_Timings = list[tuple[str, float]]
+"""(stage, milliseconds) in pipeline order."""
+
+@final
+class Mesh:
+    """A welded, validated triangle mesh with its edge graph (immutable).
+
+    Built from ``positions`` ``(n, 3) float32`` and ``faces`` ``(m, 3) uint32``, both
+    C-contiguous. Vertices at the same position are welded; degenerate triangles are dropped
+    and counted.
+    """
+
+    def __new__(cls, positions: npt.NDArray[np.float32], faces: npt.NDArray[np.uint32]) -> Mesh: ...
+    @property
+    def id(self) -> int:
+        """A process-unique id of this mesh."""
+    @property
+    def vertex_count(self) -> int:
+        """Number of welded vertices."""
+    @property
+    def triangle_count(self) -> int:
+        """Number of triangles kept (degenerate ones removed)."""
+    @property
+    def edge_count(self) -> int:
+        """Number of edges in the welded edge graph."""
+    @property
+    def dropped_degenerate(self) -> int:
+        """Number of input triangles dropped as degenerate."""
+    @property
+    def centre(self) -> list[float]:
+        """Centre of the bounding box, in object units."""
+    @property
+    def radius(self) -> float:
+        """Radius of the sphere about ``centre`` that holds every vertex."""
+    def positions(self) -> npt.NDArray[np.float32]:
+        """Welded vertex positions, ``(n, 3) float32``."""
+    def triangles(self) -> npt.NDArray[np.uint32]:
+        """Triangles over welded vertices, ``(m, 3) uint32``."""
+    def face_normals(self) -> npt.NDArray[np.float32]:
+        """Unit normal of each triangle, ``(m, 3) float32``."""
+
+@final
+class Renderer:
+    """A GPU renderer. Calls from several threads take turns; none holds the GIL while it
+    renders."""
+
+    def __new__(
+        cls,
+        width: int,
+        height: int,
+        reference_scale: float,
+        paper: bool,
+        background: _RGB,
+        depth_bias: int,
+        depth_bias_slope: float,
+    ) -> Renderer: ...
+    def set_options(
+        self,
+        width: int,
+        height: int,
+        reference_scale: float,
+        paper: bool,
+        background: _RGB,
+        depth_bias: int,
+        depth_bias_slope: float,
+    ) -> None:
+        """Changes the options, keeping the device and the uploaded meshes."""
+    @property
+    def adapter(self) -> tuple[str, str, str, str, str, int]:
+        """(name, backend, driver, driver_info, device_type, max_texture_side)."""
+    @property
+    def reference_size(self) -> tuple[int, int]:
+        """(width, height) of the reference id image."""
+    def render_frame(
+        self, scene: _SceneDesc, camera: _CameraDesc, keep_ids: bool
+    ) -> tuple[
+        npt.NDArray[np.uint8],
+        npt.NDArray[np.uint32] | None,
+        list[_PolylineOut],
+        _Timings,
+    ]:
+        """Renders one frame of a scene description seen by a camera description."""
+    def reference_image(self, scene: _SceneDesc, camera: _CameraDesc) -> npt.NDArray[np.uint32]:
+        """The reference pass alone: the (h, w) uint32 id image."""
+    def render_plain(self, scene: _SceneDesc, camera: _CameraDesc) -> npt.NDArray[np.uint8]:
+        """The plain Lambert render alone (the baseline): (h, w, 4) uint8."""
+
+def list_adapters() -> list[str]:
+    """Every adapter this machine offers, best first, as "name (backend, device type)"."""
+
+def validate_render_options(
+    width: int,
+    height: int,
+    reference_scale: float,
+    paper: bool,
+    background: _RGB,
+    depth_bias: int,
+    depth_bias_slope: float,
+) -> None:
+    """Checks renderer options (sizes, reference scale, colours) without opening a device."""
+
+def validate_colour_style(colour: _ColourDesc) -> None:
+    """Checks a colour-block description, raising ValueError naming the first bad field."""
+
+def validate_line_style(lines: _LineDesc) -> None:
+    """Checks a keyblock description, raising ValueError naming the first bad field."""
+
+def validate_scene(scene: _SceneDesc) -> None:
+    """Checks a whole scene description, raising ValueError naming the first bad part."""
+
+def scene_bounds(scene: _SceneDesc) -> tuple[list[float], float] | None:
+    """The bounding sphere (centre, radius) of the visible objects, or None when there are
+    none."""
+
+def validate_camera(camera: _CameraDesc) -> None:
+    """Checks a camera description (eye ≠ target, up not along the view, near < far, ...)."""
+
+def fit_camera(
+    centre: _Vec3 | npt.NDArray[np.float32],
+    radius: float,
+    azimuth_deg: float,
+    elevation_deg: float,
+    orthographic: bool,
+    fov_y_deg: float,
+    aspect: float,
+) -> _CameraDesc:
+    """A camera on a sphere about ``centre`` that frames a bounding sphere of ``radius``."""
+
+def project_points(
+    camera: _CameraDesc,
+    transform: tuple[float, ...],
+    points: npt.NDArray[np.float32],
+    width: int,
+    height: int,
+) -> npt.NDArray[np.float32]:
+    """Projects (n, 3) float32 points of an object placed by ``transform`` to (n, 3) float32
+    pixel x, y and depth; NaN rows for points outside the depth range."""
+
+def important_edges(
+    scene: _SceneDesc, camera: _CameraDesc
+) -> list[tuple[int, int, npt.NDArray[np.uint32], npt.NDArray[np.uint8]]]:
+    """Important edges of every object: (object, id_offset, local ids, kinds)."""
+
+def max_edge_id(scene: _SceneDesc) -> int:
+    """The largest edge id of a scene (ids run from 1 to it)."""
+
+def scan(ids: npt.NDArray[np.uint32], max_id: int) -> npt.NDArray[np.uint32]:
+    """The ids present in an id image, ascending (0 and ids above ``max_id`` ignored)."""
+
+def trace(
+    scene: _SceneDesc, camera: _CameraDesc, ids: npt.NDArray[np.uint32]
+) -> list[tuple[int, npt.NDArray[np.float32], npt.NDArray[np.bool_]]]:
+    """Every visible important edge traced: (id, (s, 2, 2) segment ends, (s, 2) touches)."""
+
+def link(scene: _SceneDesc, camera: _CameraDesc, ids: npt.NDArray[np.uint32]) -> list[_PolylineOut]:
+    """Traced segments linked into polylines, in reference pixels."""
+
+def strips(
+    scene: _SceneDesc, camera: _CameraDesc, ids: npt.NDArray[np.uint32], width: int, height: int
+) -> tuple[npt.NDArray[np.uint32], npt.NDArray[np.uint32]]:
+    """The stroke ribbons: ((n, 8) uint32 vertex rows, (t, 3) uint32 triangles)."""
+
+def analyse(
+    scene: _SceneDesc, camera: _CameraDesc, ids: npt.NDArray[np.uint32], width: int, height: int
+) -> tuple[list[_PolylineOut], _Timings]:
+    """The whole analysis of an id image: polylines in output pixels and stage timings."""
+
+def show(
+    scene: _SceneDesc,
+    camera: _CameraDesc | None,
+    options: tuple[int, int, float, bool, _RGB, int, float],
+    vsync: bool,
+    frames: int | None,
+    screenshot: str | None,
+    title: str,
+) -> tuple[int, float, _Timings]:
+    """Opens a window on a scene description and runs until it is closed (or, with
+    ``frames``, for that many frames of a scripted orbit). ``camera`` None frames the whole
+    scene. ``screenshot`` is where S saves and where the last scripted frame is written."""
+
+def _raise_for_test(
+    kind: Literal["bad_input", "no_adapter", "display", "device", "panic"],
+) -> None:
+    """Raises the exception a kind of core failure maps to (for the tests)."""

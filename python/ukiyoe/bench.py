@@ -1,0 +1,204 @@
+"""Per-stage timings on the paper's scenes (``ukiyoe bench``).
+
+The paper (Table 1) renders Boxes (36 triangles), Magnolia (1372), Tower (3676), Teapot
+(6320) and Trumpet (23,255) at 720p with a 720p reference image. Boxes and the tower are
+procedural here; the others come from the shared test models when they are present. Each
+scene reports the median milliseconds of every stage, the frames per second that the median
+total gives, and the ratio of that total to a plain render of the same scene (the cost of
+the ukiyo-e look over drawing the scene at all).
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+import time
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .camera import Camera
+from .frame import STAGES
+from .renderer import Renderer
+from .scene import Mesh, Scene
+from .styles import Preset
+
+__all__ = ["BenchResult", "paper_scenes", "models_folder", "run_bench", "format_table"]
+
+PAPER_MODELS = ("magnolia", "teapot", "trumpet")
+"""Paper scenes read from the shared models folder."""
+
+
+@dataclass(frozen=True)
+class BenchResult:
+    """Median timings of one scene: ``stages`` maps :data:`ukiyoe.STAGES` to milliseconds;
+    ``plain_ms`` is the median plain render."""
+
+    name: str
+    triangles: int
+    stages: dict[str, float] = field(default_factory=dict)
+    plain_ms: float = 0.0
+    strokes: int = 0
+
+    @property
+    def fps(self) -> float:
+        """Frames per second at the median total."""
+        total = self.stages.get("total", 0.0)
+        return 1000.0 / total if total > 0 else float("inf")
+
+    @property
+    def plain_ratio(self) -> float:
+        """Median total over the median plain render."""
+        return self.stages.get("total", 0.0) / self.plain_ms if self.plain_ms > 0 else 0.0
+
+
+def models_folder() -> Path | None:
+    """The shared test models: ``$UKIYOE_MODELS``, else ``shared/models`` beside the working
+    directory or beside the source checkout; None when absent."""
+    candidates = []
+    if os.environ.get("UKIYOE_MODELS"):
+        candidates.append(Path(os.environ["UKIYOE_MODELS"]))
+    candidates += [
+        Path.cwd().parent / "shared" / "models",
+        Path.cwd() / "shared" / "models",
+        Path(__file__).resolve().parents[2].parent / "shared" / "models",
+    ]
+    return next((c for c in candidates if c.is_dir()), None)
+
+
+def _styled(scene: Scene) -> Scene:
+    Preset.EDO.apply(scene)
+    scene.add_default_light()
+    return scene
+
+
+def _boxes() -> Scene:
+    from .demo import boxes
+
+    scene = Scene()
+    for (positions, faces), transform in boxes():
+        scene.add_mesh(Mesh(positions, faces), transform=transform)
+    return _styled(scene)
+
+
+def _tower() -> Scene:
+    from .demo import pagoda
+
+    scene = Scene()
+    for part in pagoda():
+        scene.add_mesh(part)
+    return _styled(scene)
+
+
+def _model(path: str | os.PathLike[str]) -> Scene:
+    scene = Scene()
+    scene.add_mesh(path)
+    return _styled(scene)
+
+
+def paper_scenes() -> list[tuple[str, Scene]]:
+    """Boxes, Magnolia, Tower, Teapot and Trumpet, in the paper's order of size, skipping
+    models that are not on this machine."""
+    folder = models_folder()
+    found = {}
+    for name in PAPER_MODELS:
+        path = folder / f"{name}.obj" if folder is not None else None
+        if path is not None and path.is_file():
+            found[name] = _model(path)
+    scenes = [("boxes", _boxes())]
+    if "magnolia" in found:
+        scenes.append(("magnolia", found["magnolia"]))
+    scenes.append(("tower", _tower()))
+    scenes += [(n, found[n]) for n in ("teapot", "trumpet") if n in found]
+    return scenes
+
+
+def _time_scene(
+    renderer: Renderer, name: str, scene: Scene, frames: int, warmup: int
+) -> BenchResult:
+    camera = Camera.fit(scene, 30.0, 20.0, renderer.aspect)
+    for _ in range(warmup):
+        renderer.render_frame(scene, camera)
+        renderer.render_plain(scene, camera)
+    samples: dict[str, list[float]] = {stage: [] for stage in STAGES}
+    plain = []
+    strokes = 0
+    for _ in range(frames):
+        frame = renderer.render_frame(scene, camera)
+        for stage in STAGES:
+            samples[stage].append(frame.timings.get(stage, 0.0))
+        strokes = len(frame.strokes)
+        start = time.perf_counter()
+        renderer.render_plain(scene, camera)
+        plain.append((time.perf_counter() - start) * 1000.0)
+    return BenchResult(
+        name=name,
+        triangles=sum(o.mesh.triangle_count for o in scene.objects),
+        stages={stage: statistics.median(v) for stage, v in samples.items()},
+        plain_ms=statistics.median(plain),
+        strokes=strokes,
+    )
+
+
+def run_bench(
+    models: Sequence[str | os.PathLike[str]] = (),
+    *,
+    size: tuple[int, int] = (1280, 720),
+    frames: int = 30,
+    warmup: int = 2,
+    reference_scale: float = 1.0,
+) -> list[BenchResult]:
+    """Times ``models`` (default: :func:`paper_scenes`) at ``size``: ``frames`` timed frames
+    after ``warmup`` untimed ones, each followed by a plain render."""
+    scenes: Iterable[tuple[str, Scene]]
+    if models:
+        scenes = [(Path(m).stem, _model(m)) for m in models]
+    else:
+        scenes = paper_scenes()
+    width, height = size
+    renderer = Renderer(width, height, reference_scale=reference_scale)
+    return [_time_scene(renderer, n, s, frames, warmup) for n, s in scenes]
+
+
+_COLUMNS = (
+    ("important_edges", "edges"),
+    ("reference", "ref"),
+    ("reference_readback", "ref rb"),
+    ("scan", "scan"),
+    ("trace", "trace"),
+    ("link", "link"),
+    ("strips", "strips"),
+    ("colour", "colour"),
+    ("strokes", "strokes"),
+    ("final_readback", "rb"),
+    ("total", "total"),
+)
+
+
+def format_table(results: Sequence[BenchResult]) -> str:
+    """A plain-text table: one row per scene, median ms per stage, fps and plain ratio."""
+    header = ["scene", "tris", *(label for _, label in _COLUMNS), "fps", "plain", "ratio"]
+    rows = [header]
+    for r in results:
+        rows.append(
+            [
+                r.name,
+                str(r.triangles),
+                *(f"{r.stages.get(stage, 0.0):.2f}" for stage, _ in _COLUMNS),
+                f"{r.fps:.1f}",
+                f"{r.plain_ms:.2f}",
+                f"{r.plain_ratio:.2f}x",
+            ]
+        )
+    widths = [max(len(row[i]) for row in rows) for i in range(len(header))]
+    lines = [
+        "  ".join(
+            cell.ljust(w) if i == 0 else cell.rjust(w)
+            for i, (cell, w) in enumerate(zip(row, widths))
+        )
+        for row in rows
+    ]
+    lines.insert(1, "-" * len(lines[0]))
+    return (
+        "\n".join(lines) + "\n(median ms per stage; plain = plain render ms; ratio = total / plain)"
+    )

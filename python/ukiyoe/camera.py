@@ -1,0 +1,197 @@
+"""Cameras. A Camera holds parameters only; the projection maths are the core's.
+
+The world is right-handed with +Y up. Image pixels have x to the right, y down, and pixel
+``(i, j)`` has its centre at ``(i + 0.5, j + 0.5)``.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from . import _ukiyoe
+from .styles import _number
+
+if TYPE_CHECKING:
+    from .scene import Scene
+
+__all__ = ["Camera", "Projection"]
+
+Vec3 = tuple[float, float, float]
+
+
+class Projection(enum.Enum):
+    """How a camera projects."""
+
+    PERSPECTIVE = "perspective"
+    """A pinhole camera with a vertical field of view."""
+    ORTHOGRAPHIC = "orthographic"
+    """Parallel projection showing a fixed world height."""
+
+
+def _point(name: str, value: Any) -> Vec3:
+    array = np.asarray(value, dtype=np.float64)
+    if array.shape != (3,):
+        raise ValueError(f"{name} must be 3 numbers (x, y, z), got shape {array.shape}")
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite, got {tuple(array.tolist())}")
+    x, y, z = (float(c) for c in array)
+    return (x, y, z)
+
+
+@dataclass(frozen=True)
+class Camera:
+    """A camera at ``eye`` looking at ``target``.
+
+    ``size`` is the vertical field of view in degrees for :attr:`Projection.PERSPECTIVE`
+    ([1, 170]) and the visible world height for :attr:`Projection.ORTHOGRAPHIC`. ``near`` and
+    ``far`` bound the visible depth (world units, 0 < near < far). ValueError when ``eye``
+    equals ``target``, ``up`` is along the view or a number is out of range.
+    """
+
+    eye: Vec3
+    target: Vec3 = (0.0, 0.0, 0.0)
+    up: Vec3 = (0.0, 1.0, 0.0)
+    projection: Projection = Projection.PERSPECTIVE
+    size: float = 35.0
+    near: float = 0.1
+    far: float = 1000.0
+    _desc: tuple[Any, ...] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        for name in ("eye", "target", "up"):
+            object.__setattr__(self, name, _point(name, getattr(self, name)))
+        for name in ("size", "near", "far"):
+            object.__setattr__(self, name, _number(name, getattr(self, name)))
+        if not isinstance(self.projection, Projection):
+            raise ValueError(f"projection must be a Projection, got {self.projection!r}")
+        desc = (
+            self.eye,
+            self.target,
+            self.up,
+            self.projection is Projection.ORTHOGRAPHIC,
+            self.size,
+            self.near,
+            self.far,
+        )
+        object.__setattr__(self, "_desc", desc)
+        _ukiyoe.validate_camera(desc)
+
+    @classmethod
+    def look_at(
+        cls,
+        eye: Any,
+        target: Any = (0.0, 0.0, 0.0),
+        up: Any = (0.0, 1.0, 0.0),
+        *,
+        fov_y_deg: float = 35.0,
+        near: float | None = None,
+        far: float | None = None,
+    ) -> Camera:
+        """A perspective camera; ``near`` and ``far`` default to 1/1000 and 1000 times the
+        eye-to-target distance."""
+        distance = _distance(eye, target)
+        return cls(
+            eye=eye,
+            target=target,
+            up=up,
+            projection=Projection.PERSPECTIVE,
+            size=fov_y_deg,
+            near=distance * 1e-3 if near is None else near,
+            far=distance * 1e3 if far is None else far,
+        )
+
+    @classmethod
+    def orthographic(
+        cls,
+        eye: Any,
+        target: Any = (0.0, 0.0, 0.0),
+        up: Any = (0.0, 1.0, 0.0),
+        *,
+        height: float,
+        near: float | None = None,
+        far: float | None = None,
+    ) -> Camera:
+        """An orthographic camera showing ``height`` world units vertically."""
+        distance = _distance(eye, target)
+        return cls(
+            eye=eye,
+            target=target,
+            up=up,
+            projection=Projection.ORTHOGRAPHIC,
+            size=height,
+            near=distance * 1e-3 if near is None else near,
+            far=distance * 1e3 if far is None else far,
+        )
+
+    @classmethod
+    def fit(
+        cls,
+        scene: Scene,
+        azimuth_deg: float = 30.0,
+        elevation_deg: float = 20.0,
+        aspect: float = 16 / 9,
+        *,
+        fov_y_deg: float = 35.0,
+        projection: Projection = Projection.PERSPECTIVE,
+    ) -> Camera:
+        """A camera that frames every visible object of ``scene``.
+
+        It sits on a sphere about the scene's centre, ``azimuth_deg`` around +Y (0 looks down
+        -Z from +Z) and ``elevation_deg`` above the horizon ((-90, 90)), for images of
+        width/height ``aspect``. ValueError for a scene with no visible object.
+        """
+        bounds = scene.bounds()
+        if bounds is None:
+            raise ValueError("cannot fit a camera to a scene with no visible objects")
+        centre, radius = bounds
+        desc = _ukiyoe.fit_camera(
+            centre,
+            radius,
+            _number("azimuth_deg", azimuth_deg),
+            _number("elevation_deg", elevation_deg),
+            projection is Projection.ORTHOGRAPHIC,
+            _number("fov_y_deg", fov_y_deg),
+            _number("aspect", aspect),
+        )
+        return cls._from_native(desc)
+
+    @classmethod
+    def _from_native(cls, desc: tuple[Any, ...]) -> Camera:
+        eye, target, up, orthographic, size, near, far = desc
+        projection = Projection.ORTHOGRAPHIC if orthographic else Projection.PERSPECTIVE
+        return cls(eye, target, up, projection, size, near, far)
+
+    def project(
+        self,
+        points: Any,
+        width: int,
+        height: int,
+        transform: Any = None,
+    ) -> np.ndarray:
+        """Projects ``(n, 3)`` points (of an object placed by ``transform``, a 4x4 matrix;
+        default identity) into a ``width`` x ``height`` image.
+
+        Returns ``(n, 3) float32``: pixel x, pixel y and depth in [0, 1]; rows of NaN for
+        points outside the near/far range.
+        """
+        from .scene import _matrix_rows, _positions
+
+        array = _positions(points, "points")
+        rows = _matrix_rows(np.eye(4) if transform is None else transform)
+        return _ukiyoe.project_points(self._desc, rows, array, int(width), int(height))
+
+    def _native(self) -> tuple[Any, ...]:
+        return self._desc
+
+
+def _distance(eye: Any, target: Any) -> float:
+    e, t = _point("eye", eye), _point("target", target)
+    distance = math.dist(e, t)
+    if distance == 0.0:
+        raise ValueError(f"eye must differ from target, both are {e}")
+    return distance

@@ -1,0 +1,202 @@
+"""A rendered frame: the image, the strokes drawn on it and where the time went."""
+
+from __future__ import annotations
+
+import builtins
+import io
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from .styles import RGB
+
+__all__ = ["Frame", "Stroke", "STAGES"]
+
+STAGES = (
+    "important_edges",
+    "reference",
+    "reference_readback",
+    "scan",
+    "trace",
+    "link",
+    "strips",
+    "colour",
+    "strokes",
+    "final_readback",
+    "total",
+)
+"""Names of :attr:`Frame.timings`, in pipeline order."""
+
+
+@dataclass(frozen=True, eq=False)
+class Stroke:
+    """One drawn polyline.
+
+    ``points`` are ``(k, 2) float32`` output pixels (x right, y down, pixel centres at +0.5);
+    ``edges`` are the ``(m,) uint32`` id-image ids of the mesh edges it covers, in order;
+    ``object`` is the index of its object in the scene; ``width_px`` and ``ink`` come from
+    that object's line style.
+    """
+
+    object: int
+    points: np.ndarray
+    edges: np.ndarray
+    width_px: float
+    ink: RGB
+
+    def __eq__(self, other: builtins.object) -> bool:
+        if not isinstance(other, Stroke):
+            return NotImplemented
+        return (
+            self.object == other.object
+            and self.width_px == other.width_px
+            and self.ink == other.ink
+            and np.array_equal(self.points, other.points)
+            and np.array_equal(self.edges, other.edges)
+        )
+
+    def __hash__(self) -> int:
+        return hash((self.object, self.points.tobytes(), self.edges.tobytes()))
+
+    @property
+    def length_px(self) -> float:
+        """Length along the polyline, in output pixels."""
+        return float(np.sum(np.linalg.norm(np.diff(self.points, axis=0), axis=1)))
+
+
+class Frame:
+    """One rendered frame.
+
+    - ``image``: ``(height, width, 4) uint8`` RGBA, top row first, read-only.
+    - ``strokes``: the drawn :class:`Stroke` polylines.
+    - ``timings``: milliseconds per stage (see :data:`STAGES`).
+    - ``ids``: the reference id image ``(h, w) uint32`` (0 = background, else the global
+      edge id) when rendered with ``keep_ids=True``, else None.
+    """
+
+    __slots__ = ("image", "strokes", "timings", "ids")
+
+    def __init__(
+        self,
+        image: np.ndarray,
+        strokes: tuple[Stroke, ...],
+        timings: Mapping[str, float],
+        ids: np.ndarray | None = None,
+    ) -> None:
+        self.image = image
+        self.strokes = strokes
+        self.timings = dict(timings)
+        self.ids = ids
+
+    @property
+    def width(self) -> int:
+        """Image width in pixels."""
+        return int(self.image.shape[1])
+
+    @property
+    def height(self) -> int:
+        """Image height in pixels."""
+        return int(self.image.shape[0])
+
+    def to_pil(self):  # type: ignore[no-untyped-def]
+        """The image as a ``PIL.Image.Image`` (RGBA)."""
+        from PIL import Image
+
+        return Image.fromarray(np.ascontiguousarray(self.image))
+
+    def save(self, path: str | os.PathLike[str]) -> Path:
+        """Writes the image through Pillow, in the format the suffix names (PNG keeps
+        alpha; JPEG and other formats without alpha get RGB). Returns the path."""
+        out = Path(path)
+        image = self.to_pil()
+        if out.suffix.lower() in (".jpg", ".jpeg", ".bmp"):
+            image = image.convert("RGB")
+        try:
+            image.save(out)
+        except (KeyError, ValueError) as error:
+            raise ValueError(
+                f"cannot save an image as {out.suffix or 'no suffix'}: {error}"
+            ) from None
+        return out
+
+    def png_bytes(self) -> bytes:
+        """The image encoded as PNG."""
+        buffer = io.BytesIO()
+        self.to_pil().save(buffer, format="PNG")
+        return buffer.getvalue()
+
+    def _repr_png_(self) -> bytes:
+        return self.png_bytes()
+
+    def to_svg(
+        self, path: str | os.PathLike[str] | None = None, *, with_image: bool = False
+    ) -> str:
+        """The strokes as SVG: one ``<path>`` per polyline, with its stroke width and ink.
+
+        No segment is drawn twice (a repeated one starts a new subpath). With
+        ``with_image`` the rendered image is embedded beneath the strokes. Writes the text
+        to ``path`` when given, and returns it.
+        """
+        w, h = self.width, self.height
+        lines = [
+            '<?xml version="1.0" encoding="UTF-8"?>',
+            f'<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '
+            f'width="{w}" height="{h}" viewBox="0 0 {w} {h}">',
+        ]
+        if with_image:
+            import base64
+
+            data = base64.b64encode(self.png_bytes()).decode("ascii")
+            lines.append(
+                f'<image x="0" y="0" width="{w}" height="{h}" '
+                f'xlink:href="data:image/png;base64,{data}"/>'
+            )
+        drawn: set[tuple[tuple[float, float], tuple[float, float]]] = set()
+        for stroke in self.strokes:
+            d = _path_data(stroke.points, drawn)
+            if not d:
+                continue
+            r, g, b = (round(c * 255) for c in stroke.ink)
+            lines.append(
+                f'<path d={quoteattr(d)} fill="none" stroke="rgb({r},{g},{b})" '
+                f'stroke-width="{stroke.width_px:g}" stroke-linecap="round" '
+                f'stroke-linejoin="round"/>'
+            )
+        lines.append("</svg>")
+        text = "\n".join(lines) + "\n"
+        if path is not None:
+            Path(path).write_text(text, encoding="utf-8")
+        return text
+
+    def __repr__(self) -> str:
+        return (
+            f"Frame({self.width}x{self.height}, {len(self.strokes)} strokes, "
+            f"{self.timings.get('total', 0.0):.1f} ms)"
+        )
+
+
+def _path_data(
+    points: np.ndarray, drawn: set[tuple[tuple[float, float], tuple[float, float]]]
+) -> str:
+    """SVG path data for a polyline, skipping segments already in ``drawn`` (and adding its
+    own): each skipped segment ends the current subpath."""
+    rounded = [(round(float(x), 2), round(float(y), 2)) for x, y in points]
+    parts: list[str] = []
+    pen: tuple[float, float] | None = None
+    for a, b in zip(rounded, rounded[1:]):
+        if a == b:
+            continue
+        key = (a, b) if a <= b else (b, a)
+        if key in drawn:
+            pen = None
+            continue
+        drawn.add(key)
+        if pen != a:
+            parts.append(f"M{a[0]:g},{a[1]:g}")
+        parts.append(f"L{b[0]:g},{b[1]:g}")
+        pen = b
+    return " ".join(parts)

@@ -1,0 +1,222 @@
+"""The renderer: one GPU device, reused across frames (meshes are uploaded once)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, cast
+
+import numpy as np
+
+from . import _ukiyoe
+from .camera import Camera
+from .frame import Frame, Stroke
+from .scene import Scene, _readonly
+from .styles import RGB, ColourLike, _count, _flag, _number, rgb
+
+__all__ = ["Renderer", "AdapterInfo", "list_adapters", "PAPER_COLOUR"]
+
+PAPER_COLOUR: RGB = (0.96, 0.93, 0.86)
+"""The default background: unbleached washi."""
+
+
+@dataclass(frozen=True)
+class AdapterInfo:
+    """The GPU adapter a renderer runs on.
+
+    ``device_type`` is e.g. ``"Cpu"`` for lavapipe/llvmpipe; ``max_texture_side`` is the
+    largest image side the device accepts, in pixels.
+    """
+
+    name: str
+    backend: str
+    driver: str
+    driver_info: str
+    device_type: str
+    max_texture_side: int
+
+    @property
+    def is_software(self) -> bool:
+        """True for CPU rasterisers (Mesa's llvmpipe / lavapipe)."""
+        name = self.name.lower()
+        return self.device_type.lower() == "cpu" or "llvmpipe" in name or "lavapipe" in name
+
+
+def list_adapters() -> list[str]:
+    """Every adapter this machine offers, best first, as ``"name (backend, device type)"``.
+
+    ``UKIYOE_ADAPTER`` (a case-insensitive part of a name) picks one for new renderers.
+    """
+    return list(_ukiyoe.list_adapters())
+
+
+class Renderer:
+    """Renders scenes to ``width`` x ``height`` images.
+
+    ``reference_scale`` ([0.25, 2]) sizes the reference (edge id) image relative to the
+    output: smaller is faster, larger finds lines more precisely. ``paper`` draws washi paper
+    under everything; elsewhere the ``background`` colour shows. ``depth_bias`` and
+    ``depth_bias_slope`` push meshes back in the reference pass so their own edges are not
+    hidden by them.
+
+    Raises ValueError for bad sizes or numbers and :class:`ukiyoe.NoAdapterError` when no
+    GPU adapter (not even lavapipe) can be opened.
+    """
+
+    def __init__(
+        self,
+        width: int = 1280,
+        height: int = 720,
+        *,
+        reference_scale: float = 1.0,
+        paper: bool = True,
+        background: ColourLike = PAPER_COLOUR,
+        depth_bias: int = 8,
+        depth_bias_slope: float = 1.5,
+    ) -> None:
+        options = _options(
+            width, height, reference_scale, paper, background, depth_bias, depth_bias_slope
+        )
+        self._native = _ukiyoe.Renderer(*options)
+        self._options = options
+
+    @property
+    def width(self) -> int:
+        """Output width in pixels."""
+        return self._options[0]
+
+    @property
+    def height(self) -> int:
+        """Output height in pixels."""
+        return self._options[1]
+
+    @property
+    def reference_scale(self) -> float:
+        """Reference image size relative to the output."""
+        return self._options[2]
+
+    @property
+    def reference_size(self) -> tuple[int, int]:
+        """``(width, height)`` of the reference id image in pixels."""
+        width, height = self._native.reference_size
+        return (width, height)
+
+    @property
+    def aspect(self) -> float:
+        """Width / height of the output."""
+        return self.width / self.height
+
+    @property
+    def adapter(self) -> AdapterInfo:
+        """The adapter this renderer runs on."""
+        return AdapterInfo(*self._native.adapter)
+
+    def configure(
+        self,
+        *,
+        width: int | None = None,
+        height: int | None = None,
+        reference_scale: float | None = None,
+        paper: bool | None = None,
+        background: ColourLike | None = None,
+        depth_bias: int | None = None,
+        depth_bias_slope: float | None = None,
+    ) -> None:
+        """Changes some options, keeping the device and the uploaded meshes."""
+        given = (width, height, reference_scale, paper, background, depth_bias, depth_bias_slope)
+        merged = [old if new is None else new for old, new in zip(self._options, given)]
+        options = _options(*merged)
+        self._native.set_options(*options)
+        self._options = options
+
+    def _camera(self, scene: Scene, camera: Camera | None) -> Camera:
+        _check_scene(scene)
+        if camera is None:
+            return Camera.fit(scene, aspect=self.aspect)
+        if not isinstance(camera, Camera):
+            raise ValueError(f"camera must be a ukiyoe.Camera, got {type(camera).__name__}")
+        return camera
+
+    def render_frame(
+        self, scene: Scene, camera: Camera | None = None, *, keep_ids: bool = False
+    ) -> Frame:
+        """Renders one frame of ``scene`` seen by ``camera`` (default: :meth:`Camera.fit`
+        for this renderer's aspect). With ``keep_ids`` the frame keeps the reference id
+        image. Runs without holding the GIL."""
+        view = self._camera(scene, camera)
+        image, ids, polylines, timings = self._native.render_frame(
+            _scene(scene), view._native(), bool(keep_ids)
+        )
+        return Frame(
+            _readonly(image),
+            strokes_from(scene, polylines),
+            dict(timings),
+            None if ids is None else _readonly(ids),
+        )
+
+    def reference_image(self, scene: Scene, camera: Camera | None = None) -> np.ndarray:
+        """The reference pass alone: the ``(h, w) uint32`` id image of :attr:`reference_size`
+        (0 = background, else the global id of the visible important edge)."""
+        view = self._camera(scene, camera)
+        return _readonly(self._native.reference_image(_scene(scene), view._native()))
+
+    def render_plain(self, scene: Scene, camera: Camera | None = None) -> np.ndarray:
+        """The colour pass alone, with no line analysis or strokes: ``(h, w, 4) uint8``.
+
+        It is the cost of drawing the scene at all, the baseline the paper compares with.
+        """
+        view = self._camera(scene, camera)
+        return _readonly(self._native.render_plain(_scene(scene), view._native()))
+
+    def __repr__(self) -> str:
+        return f"Renderer({self.width}x{self.height}, {self.adapter.name})"
+
+
+def _check_scene(scene: Any) -> None:
+    if not isinstance(scene, Scene):
+        raise ValueError(f"scene must be a ukiyoe.Scene, got {type(scene).__name__}")
+
+
+def _scene(scene: Scene) -> Any:
+    _check_scene(scene)
+    return scene._native()
+
+
+def strokes_from(
+    scene: Scene, polylines: list[tuple[int, np.ndarray, np.ndarray]]
+) -> tuple[Stroke, ...]:
+    """Native polylines as :class:`Stroke` s carrying their object's stroke width and ink."""
+    strokes = []
+    for obj, points, edges in polylines:
+        lines = scene.objects[obj].lines
+        # The style stored its ink as RGB when it was made.
+        ink = cast(RGB, lines.ink)
+        strokes.append(Stroke(obj, _readonly(points), _readonly(edges), lines.stroke_width_px, ink))
+    return tuple(strokes)
+
+
+def _options(
+    width: Any,
+    height: Any,
+    reference_scale: Any,
+    paper: Any,
+    background: Any,
+    depth_bias: Any,
+    depth_bias_slope: Any,
+) -> tuple[Any, ...]:
+    """Coerced renderer options, checked by the core (ranges and the device limit)."""
+    for name, value in (("width", width), ("height", height)):
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value <= 0:
+            raise ValueError(f"{name} must be a positive number of pixels, got {value!r}")
+    if isinstance(depth_bias, bool) or not isinstance(depth_bias, (int, np.integer)):
+        raise ValueError(f"depth_bias must be an integer, got {depth_bias!r}")
+    options = (
+        _count("width", width),
+        _count("height", height),
+        _number("reference_scale", reference_scale),
+        _flag("paper", paper),
+        rgb(background, "background"),
+        int(depth_bias),
+        _number("depth_bias_slope", depth_bias_slope),
+    )
+    _ukiyoe.validate_render_options(*options)
+    return options

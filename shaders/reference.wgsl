@@ -1,0 +1,33 @@
+// Reference pass (DESIGN.md, lines step 2): every visible mesh for depth only, pushed away by the
+// pipeline's depth bias; then every important edge as a line carrying its id into an R32Uint
+// target, depth-tested so hidden parts of edges are not drawn. 0 stays background.
+
+@vertex
+fn vs_depth(@location(0) position: vec3<f32>) -> @builtin(position) vec4<f32> {
+    return object_data.reference_clip_from_object * vec4<f32>(position, 1.0);
+}
+
+struct EdgeOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) @interpolate(flat) id: u32,
+}
+
+// One instance per important edge; vertex 0 and 1 are its two end points.
+@vertex
+fn vs_edge(
+    @builtin(vertex_index) end: u32,
+    @location(0) p0: vec3<f32>,
+    @location(1) p1: vec3<f32>,
+    @location(2) id: u32,
+) -> EdgeOut {
+    var out: EdgeOut;
+    let p = select(p0, p1, end == 1u);
+    out.clip = object_data.reference_clip_from_object * vec4<f32>(p, 1.0);
+    out.id = id;
+    return out;
+}
+
+@fragment
+fn fs_edge(in: EdgeOut) -> @location(0) u32 {
+    return in.id;
+}

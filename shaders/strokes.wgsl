@@ -1,0 +1,74 @@
+// Stroke pass (DESIGN.md, lines step 7): the strips as ribbons in output pixels, inked with a
+// brush texture along their arc length, alpha-blended over the colour pass. The edge of the
+// ribbon is softened over one pixel using `across`, which runs from -1 to +1 over its width.
+
+@group(2) @binding(0) var brush_texture: texture_2d<f32>;
+
+// The procedural ink brush (tapers, dry-brush streaks) or a user image; one pipeline each.
+override INK_BRUSH: bool = true;
+
+// The built-in brush tile repeats every this many stroke widths along the stroke.
+const BRUSH_TILE_WIDTHS: f32 = 24.0;
+// Half-width left at the very tip of a tapered end.
+const TIP_WIDTH: f32 = 0.2;
+// Half-width where the brush presses lightest (the texture's red channel).
+const LIGHT_PRESSURE_WIDTH: f32 = 0.7;
+// A taper takes at most this many stroke widths, and at most this fraction of the stroke.
+const TAPER_WIDTHS: f32 = 5.0;
+const TAPER_FRACTION: f32 = 0.35;
+
+struct StrokeIn {
+    @location(0) position: vec2<f32>,
+    @location(1) along_px: f32,
+    @location(2) across: f32,
+    @location(3) length_px: f32,
+    @location(4) width_px: f32,
+}
+
+struct StrokeOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) along_px: f32,
+    @location(1) across: f32,
+    @location(2) length_px: f32,
+    @location(3) width_px: f32,
+}
+
+@vertex
+fn vs_stroke(in: StrokeIn) -> StrokeOut {
+    var out: StrokeOut;
+    out.clip = pixel_to_clip(in.position);
+    out.along_px = in.along_px;
+    out.across = in.across;
+    out.length_px = in.length_px;
+    out.width_px = in.width_px;
+    return out;
+}
+
+@fragment
+fn fs_stroke(in: StrokeOut) -> @location(0) vec4<f32> {
+    let length_px = max(in.length_px, 1e-3);
+    let width_px = max(in.width_px, 1e-3);
+    let along = clamp(in.along_px / length_px, 0.0, 1.0);
+    let across_v = in.across * 0.5 + 0.5;
+    let edge = max(fwidth(in.across), 1e-4);
+
+    var coverage: f32;
+    if INK_BRUSH {
+        let ink_tile = textureSample(brush_texture, repeat_sampler, vec2<f32>(in.along_px / (width_px * BRUSH_TILE_WIDTHS), across_v));
+        // Tapered ends: the half-width grows from the tip over the taper.
+        let taper_px = max(min(width_px * TAPER_WIDTHS, length_px * TAPER_FRACTION), 1e-3);
+        let from_end = min(in.along_px, in.length_px - in.along_px);
+        let pressure = mix(LIGHT_PRESSURE_WIDTH, 1.0, ink_tile.r);
+        let profile = mix(TIP_WIDTH, 1.0, sqrt(clamp(from_end / taper_px, 0.0, 1.0))) * pressure;
+        let body = clamp((profile - abs(in.across)) / edge + 0.5, 0.0, 1.0);
+        // Dry brush: the ink runs out towards the end of the stroke, so streaks open up.
+        let dryness = mix(0.08, 0.5, along * along);
+        let ink = smoothstep(dryness - 0.12, dryness + 0.12, ink_tile.a);
+        coverage = body * ink;
+    } else {
+        let image = textureSample(brush_texture, clamp_sampler, vec2<f32>(along, across_v));
+        let body = clamp((1.0 - abs(in.across)) / edge + 0.5, 0.0, 1.0);
+        coverage = body * image.a;
+    }
+    return vec4<f32>(encode_output(object_data.line_ink.rgb), coverage * object_data.line_ink.a);
+}
