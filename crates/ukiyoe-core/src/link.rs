@@ -27,6 +27,9 @@ pub struct LinkParams {
     pub depth: u32,
     /// Largest direction change between two linked edges, in projected pixel space.
     pub max_angle_rad: f32,
+    /// Longest straight gap (reference pixels) a link may bridge across skipped edges: from
+    /// the polyline's end to the linked edge's end at the vertex the search reached.
+    pub max_skip_px: f32,
 }
 
 impl From<&LineParams> for LinkParams {
@@ -34,8 +37,21 @@ impl From<&LineParams> for LinkParams {
         Self {
             depth: p.link_depth,
             max_angle_rad: p.max_link_angle_rad(),
+            max_skip_px: max_skip_px(p.search_width_px, p.max_misses),
         }
     }
+}
+
+/// The gap a link may bridge across skipped edges, for the tracer's leniency.
+///
+/// Skipping exists for edges lost at low resolution (paper §2.1.5): edges a pixel or two long
+/// on screen whose pixels the neighbouring edges overwrote. An edge that is long on screen and
+/// still absent is hidden, and a straight join across it would draw over visible faces. The
+/// tracer already treats `max_misses` missing steps along a line and `search_width_px` pixels
+/// across it as the same line, so a gap within that tolerance, plus the one pixel both ends
+/// may round into, is one it could not have told apart from a lost edge either.
+pub fn max_skip_px(search_width_px: u32, max_misses: u32) -> f32 {
+    search_width_px as f32 + max_misses as f32 + 1.0
 }
 
 /// One object as the linker sees it.
@@ -60,6 +76,10 @@ pub struct LinkObject<'a> {
 ///   not, so edges lost at low resolution are stepped over). The first visible (traced, with
 ///   segments), unused edge whose direction differs by less than `max_angle_rad` is the link;
 ///   a visible edge that turns too sharply is not followed further.
+/// - A link through skipped edges is taken only when the straight gap from the polyline's
+///   end to the linked edge's near end is at most `max_skip_px`: short skipped edges were
+///   lost at low resolution, long ones are hidden and must not be drawn across. A rejected
+///   edge is not followed further either. Directly adjacent links have no gap.
 /// - Directions are compared in 2D, on the projected edges: strokes are drawn in the image,
 ///   so an edge that bends only in depth still reads as a straight stroke.
 /// - Of the linked edge's segments (Figure 5): one at the shared vertex extends the polyline
@@ -266,7 +286,7 @@ impl<'a> Linker<'a> {
         chain: &mut Chain,
     ) {
         let o = self.objects[object];
-        while let Some((local, near)) = self.search(object, edge, vertex, direction) {
+        while let Some((local, near)) = self.search(object, edge, vertex, direction, chain) {
             let id = o.id_offset + local + 1;
             let Some(traced) = self.linkable(id) else {
                 return;
@@ -317,13 +337,15 @@ impl<'a> Linker<'a> {
     }
 
     /// Breadth-first search from `vertex` (reached along local `edge`, travelling along
-    /// `direction`) for the link: the local edge id and its end vertex the search reached.
+    /// `direction`, `chain` ending there) for the link: the local edge id and its end vertex
+    /// the search reached.
     fn search(
         &mut self,
         object: usize,
         edge: u32,
         vertex: u32,
         direction: Vec2,
+        chain: &Chain,
     ) -> Option<(u32, u32)> {
         let o = self.objects[object];
         let edges = o.graph.edges();
@@ -338,6 +360,8 @@ impl<'a> Linker<'a> {
         let stamp = self.stamp;
         self.visited[edge as usize] = stamp;
         let cos_max = o.params.max_angle_rad.cos();
+        let end = chain.points.last().copied();
+        let max_skip_sq = o.params.max_skip_px * o.params.max_skip_px;
         let mut frontier = std::mem::take(&mut self.frontier);
         let mut next = std::mem::take(&mut self.next);
         frontier.clear();
@@ -361,11 +385,13 @@ impl<'a> Linker<'a> {
                     let far = if ends[0] == u { ends[1] } else { ends[0] };
                     if let Some(t) = self.linkable(id) {
                         let (n, f) = if ends[0] == u { (0, 1) } else { (1, 0) };
-                        if turn_below(direction, t.edge.p[f] - t.edge.p[n], cos_max) {
+                        let short_gap = u == vertex
+                            || end.is_some_and(|p| p.distance_squared(t.edge.p[n]) <= max_skip_sq);
+                        if short_gap && turn_below(direction, t.edge.p[f] - t.edge.p[n], cos_max) {
                             found = Some((x, u));
                             break 'depth;
                         }
-                        // Too sharp a turn: this branch goes no deeper.
+                        // Too sharp a turn or too long a skip: this branch goes no deeper.
                         continue;
                     }
                     next.push(far);
@@ -412,6 +438,7 @@ mod tests {
         LinkParams {
             depth,
             max_angle_rad: max_angle_deg.to_radians(),
+            max_skip_px: max_skip_px(TRACE.search_width_px, TRACE.max_misses),
         }
     }
 
@@ -705,10 +732,30 @@ mod tests {
         assert_eq!(with_first.edges, vec![first], "{lines:?}");
     }
 
+    /// Like [`chain`], but the middle edge 1–2 is `middle` pixels long.
+    fn chain_with_middle(s: &mut Scenario, middle: f32) {
+        let x2 = 12.5 + middle;
+        s.add(
+            &[
+                [2.5, 4.5],
+                [12.5, 4.5],
+                [x2, 4.5],
+                [x2 + 10.0, 4.5],
+                [7.5, 14.5],
+                [12.5 + 0.5 * middle, 14.5],
+                [x2 + 5.0, 14.5],
+            ],
+            &[[0, 1, 4], [1, 2, 5], [2, 3, 6]],
+            &[(0, 1), (1, 2), (2, 3)],
+        );
+    }
+
     #[test]
-    fn depth_2_steps_over_an_edge_missing_from_the_image_and_depth_1_does_not() {
+    fn depth_2_steps_over_an_edge_lost_at_low_resolution_and_depth_1_does_not() {
+        // Edge 1–2 is two pixels long and absent from the image (its pixels went to its
+        // neighbours), within the 4-pixel bound of search width 1 and 2 misses.
         let mut s = Scenario::new();
-        chain(&mut s);
+        chain_with_middle(&mut s, 2.0);
         s.paint(0, 0, 1);
         s.paint(0, 2, 3);
         let (e0, e2) = (s.global(0, 0, 1), s.global(0, 2, 3));
@@ -718,10 +765,77 @@ mod tests {
             lines,
             vec![Polyline {
                 object: 0,
-                points: A.to_vec(),
+                points: vec![A[0], A[1], pt(14.5, 4.5), pt(24.5, 4.5)],
                 edges: vec![e0, e2]
             }]
         );
+    }
+
+    #[test]
+    fn a_hidden_edge_long_on_screen_is_not_stepped_over() {
+        // Edge 1–2 is 10 pixels long and absent: hidden, not lost. Joining 0–1 to 2–3 would
+        // draw a stroke over whatever hides it.
+        let mut s = Scenario::new();
+        chain(&mut s);
+        s.paint(0, 0, 1);
+        s.paint(0, 2, 3);
+        let (e0, e2) = (s.global(0, 0, 1), s.global(0, 2, 3));
+        let lines = s.link(params(3, 30.0));
+        assert_eq!(
+            lines,
+            vec![
+                Polyline {
+                    object: 0,
+                    points: vec![A[0], A[1]],
+                    edges: vec![e0]
+                },
+                Polyline {
+                    object: 0,
+                    points: vec![A[2], A[3]],
+                    edges: vec![e2]
+                },
+            ]
+        );
+        // Just over the bound is too far; at it, the link is made.
+        let bound = max_skip_px(TRACE.search_width_px, TRACE.max_misses);
+        for (middle, count) in [(bound + 0.25, 2), (bound, 1)] {
+            let mut s = Scenario::new();
+            chain_with_middle(&mut s, middle);
+            s.paint(0, 0, 1);
+            s.paint(0, 2, 3);
+            assert_eq!(s.link(params(3, 30.0)).len(), count, "middle {middle}");
+        }
+    }
+
+    #[test]
+    fn a_skipped_path_is_bounded_by_its_straight_gap_through_several_edges() {
+        // Depth 3 through two absent edges 1–2 and 2–3 (each 2 pixels, 4 in all): linked at
+        // a 4-pixel bound, not at a 3-pixel one.
+        let mut s = Scenario::new();
+        s.add(
+            &[
+                [2.5, 4.5],
+                [12.5, 4.5],
+                [14.5, 4.5],
+                [16.5, 4.5],
+                [26.5, 4.5],
+                [8.5, 14.5],
+                [14.5, 14.5],
+                [21.5, 14.5],
+            ],
+            &[[0, 1, 5], [1, 2, 6], [2, 3, 6], [3, 4, 7]],
+            &[(0, 1), (1, 2), (2, 3), (3, 4)],
+        );
+        s.paint(0, 0, 1);
+        s.paint(0, 3, 4);
+        assert_eq!(s.link(params(3, 30.0)).len(), 1);
+        let tight = LinkParams {
+            max_skip_px: 3.0,
+            ..params(3, 30.0)
+        };
+        assert_eq!(s.link(tight).len(), 2);
+        // Two absent edges need depth 3.
+        assert_eq!(s.link(params(2, 30.0)).len(), 2);
     }
 
     #[test]

@@ -70,7 +70,9 @@ const SAME_POINT_PX: f32 = 1e-3;
 /// by `params[polyline.object]` (polylines of objects without params are skipped).
 ///
 /// Points are scaled to the output first (x and y separately), non-finite and repeated points
-/// dropped, and polylines shorter than the minimum length dropped. A rib at each vertex is
+/// dropped, segments shorter than the stroke width merged into their neighbours (see
+/// [`merge_short_segments`]), and polylines shorter than the minimum length dropped. A rib at
+/// each vertex is
 /// perpendicular to v[i+1] − v[i−1] (the single segment at the ends), half the width on each
 /// side, and corner ribs are lengthened by f = |r| / (r · n), with n the mean of the two
 /// adjacent segment normals (exactly the mitre when the two segments are equally long),
@@ -100,6 +102,12 @@ pub fn build_strips(
                 points.push(q);
             }
         }
+        let width = if p.width_px.is_finite() {
+            p.width_px.max(0.0)
+        } else {
+            0.0
+        };
+        merge_short_segments(&mut points, width);
         if points.len() < 2 {
             continue;
         }
@@ -113,11 +121,6 @@ pub fn build_strips(
         if !(total.is_finite() && total >= p.min_length_px) {
             continue;
         }
-        let width = if p.width_px.is_finite() {
-            p.width_px.max(0.0)
-        } else {
-            0.0
-        };
         let limit = if p.scale_limit.is_finite() {
             p.scale_limit.max(1.0)
         } else {
@@ -153,6 +156,37 @@ pub fn build_strips(
         }
     }
     strips
+}
+
+/// Drops inner vertices closer than `min_segment_px` to the previous kept vertex, and inner
+/// vertices before the last point closer than that to it, keeping both end points exactly.
+///
+/// A segment shorter than the stroke is wide has no direction the ribbon can show, only
+/// jitter (a pixel centre beside the true line, a short join across a lost edge): its ribs
+/// turn with it and, lengthened by the mitre at a sharp turn, fold over their neighbours into
+/// a small wedge, most visibly at a stroke's end, where the end rib takes the tiny segment's
+/// direction alone. Merging it moves the path by less than one stroke width.
+fn merge_short_segments(points: &mut Vec<Vec2>, min_segment_px: f32) {
+    let n = points.len();
+    // A NaN or non-positive width merges nothing.
+    if n <= 2 || min_segment_px.is_nan() || min_segment_px <= 0.0 {
+        return;
+    }
+    let min_sq = min_segment_px * min_segment_px;
+    let last = points[n - 1];
+    let mut kept = 1;
+    for i in 1..n - 1 {
+        if points[i].distance_squared(points[kept - 1]) >= min_sq {
+            points[kept] = points[i];
+            kept += 1;
+        }
+    }
+    // The end stays; kept inner vertices too close to it go, so the last segment is long too.
+    while kept > 1 && points[kept - 1].distance_squared(last) < min_sq {
+        kept -= 1;
+    }
+    points[kept] = last;
+    points.truncate(kept + 1);
 }
 
 /// The unit rib direction at vertex `i` (pointing left of travel) and its mitre scale.
@@ -277,15 +311,86 @@ mod tests {
             polyline(0, &[(10., 20.), (15., 20.), (15., 21.)]),
             polyline(0, &[(50., 50.)]),
         ];
-        let strips = build_strips(&lines, GRID, GRID, &[params(2., 4., 3.)]);
+        let strips = build_strips(&lines, GRID, GRID, &[params(0.5, 4., 3.)]);
         assert_eq!(strips.vertices.len(), 6);
         assert!(strips.vertices.iter().all(|v| v.polyline == 1));
         assert_eq!(strips.indices, vec![0, 1, 2, 1, 3, 2, 2, 3, 4, 3, 5, 4]);
         let last = strips.vertices.last().unwrap();
         assert_eq!((last.along_px, last.length_px), (6.0, 6.0));
         // With no minimum the first is kept too; a single point never makes a strip.
-        let all = build_strips(&lines, GRID, GRID, &[params(2., 0., 3.)]);
+        let all = build_strips(&lines, GRID, GRID, &[params(0.5, 0., 3.)]);
         assert_eq!(all.vertices.len(), 10);
+    }
+
+    /// Whether every rib points left of both segments it bounds, i.e. no quad of the ribbon
+    /// is folded over.
+    fn unfolded(strips: &Strips) -> bool {
+        let centres: Vec<Vec2> = (0..strips.vertices.len() / 2)
+            .map(|i| {
+                (Vec2::from(strips.vertices[2 * i].position)
+                    + Vec2::from(strips.vertices[2 * i + 1].position))
+                    * 0.5
+            })
+            .collect();
+        (0..centres.len() - 1).all(|i| {
+            let d = centres[i + 1] - centres[i];
+            let left = Vec2::new(d.y, -d.x);
+            rib_at(strips, i).dot(left) > 0.0 && rib_at(strips, i + 1).dot(left) > 0.0
+        })
+    }
+
+    #[test]
+    fn a_short_sharply_turning_end_segment_leaves_no_wedge() {
+        // A long run east, then a last segment of 1.4 px (less than the 4 px width) turning
+        // 45°: its inner vertex goes, the true end stays, and the end rib is square to the run.
+        let end = (41., 11.);
+        let line = [polyline(0, &[(10., 10.), (40., 10.), end])];
+        let strips = build_strips(&line, GRID, GRID, &[params(4., 0., 3.)]);
+        assert_eq!(strips.vertices.len(), 4, "{strips:?}");
+        let run = Vec2::new(31., 1.);
+        for i in 0..2 {
+            let r = rib_at(&strips, i);
+            assert!((r.length() - 4.0).abs() < 1e-4, "rib {i}: {r}");
+            assert!(r.dot(run).abs() < 1e-3, "rib {i}: {r}");
+        }
+        let last = &strips.vertices[2..];
+        let centre = (Vec2::from(last[0].position) + Vec2::from(last[1].position)) * 0.5;
+        assert!(centre.distance(Vec2::new(end.0, end.1)) < 1e-4);
+        assert!((last[0].length_px - run.length()).abs() < 1e-3);
+        // The same at the start.
+        let reversed = [polyline(0, &[end, (40., 10.), (10., 10.)])];
+        let strips = build_strips(&reversed, GRID, GRID, &[params(4., 0., 3.)]);
+        assert_eq!(strips.vertices.len(), 4, "{strips:?}");
+        // A thinner stroke keeps the segment: it is longer than the stroke is wide.
+        let thin = build_strips(&line, GRID, GRID, &[params(1., 0., 3.)]);
+        assert_eq!(thin.vertices.len(), 6);
+    }
+
+    #[test]
+    fn a_short_zigzag_inside_a_stroke_is_not_folded_over() {
+        // A 2.1 px step back between two long runs (as a short join across a lost edge makes
+        // it, seen on the teapot lid), under a 3 px stroke.
+        let points = [
+            (22.72, 13.09),
+            (24.51, 21.8),
+            (23.19, 20.13),
+            (30.2, 28.81),
+            (42.63, 37.23),
+        ];
+        let line = [polyline(0, &points)];
+        let strips = build_strips(&line, GRID, GRID, &[params(3., 0., 3.)]);
+        assert!(unfolded(&strips), "{strips:?}");
+        assert_eq!(strips.vertices.len(), 8);
+        let first =
+            Vec2::from(strips.vertices[0].position) + Vec2::from(strips.vertices[1].position);
+        assert!((first * 0.5).distance(Vec2::new(22.72, 13.09)) < 1e-4);
+        // Every vertex kept is a stroke width from the one before.
+        let centres: Vec<Vec2> = strips
+            .vertices
+            .chunks(2)
+            .map(|c| (Vec2::from(c[0].position) + Vec2::from(c[1].position)) * 0.5)
+            .collect();
+        assert!(centres.windows(2).all(|w| w[0].distance(w[1]) >= 3.0));
     }
 
     #[test]

@@ -11,10 +11,12 @@ use ukiyoe_core::frame::Timings;
 use ukiyoe_core::lines::{
     analyse, link_traced, max_edge_id, scene_important_edges, trace_visible, LineArt, ObjectEdges,
 };
+use ukiyoe_core::link::Polyline;
 use ukiyoe_core::mesh::Mesh;
 use ukiyoe_core::params::LineParams;
 use ukiyoe_core::scan::{scan, IdImage};
 use ukiyoe_core::scene::{Object, Scene};
+use ukiyoe_core::strips::{build_strips, StripParams};
 use ukiyoe_core::trace::{trace, TraceParams};
 
 /// A random mesh: up to 24 vertices in the unit cube and up to 40 triangles over them.
@@ -249,6 +251,39 @@ proptest! {
             }
             for (touches, exact) in s.touches.into_iter().zip(exact) {
                 prop_assert!(!touches || exact);
+            }
+        }
+    }
+
+    #[test]
+    fn ribbons_keep_the_ends_and_no_segment_shorter_than_the_width(
+        points in prop::collection::vec(prop::array::uniform2(0.0f32..60.0), 2..24),
+        width_px in 0.0f32..8.0,
+        scale_limit in 1.0f32..5.0,
+    ) {
+        let grid = PixelGrid { width: 64, height: 64 };
+        let points = points.iter().map(|&p| Vec2::from(p)).collect();
+        let line = Polyline { object: 0, points, edges: vec![] };
+        let params = StripParams { width_px, min_length_px: 0.0, scale_limit };
+        let strips = build_strips(std::slice::from_ref(&line), grid, grid, &[params]);
+        let centres: Vec<Vec2> = strips
+            .vertices
+            .chunks(2)
+            .map(|c| (Vec2::from(c[0].position) + Vec2::from(c[1].position)) * 0.5)
+            .collect();
+        let (first, last) = (line.points[0], line.points[line.points.len() - 1]);
+        // Any two distinct points make a ribbon, however short.
+        if line.points.windows(2).any(|w| w[0].distance(w[1]) > 1e-2) {
+            prop_assert!(centres.len() >= 2, "{strips:?}");
+        }
+        if centres.len() >= 2 {
+            // Within the distance under which repeated points merge.
+            prop_assert!(centres[0].distance(first) < 2e-3);
+            prop_assert!(centres[centres.len() - 1].distance(last) < 2e-3);
+        }
+        if centres.len() > 2 {
+            for w in centres.windows(2) {
+                prop_assert!(w[0].distance(w[1]) >= width_px - 1e-3, "{centres:?}");
             }
         }
     }
