@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -92,9 +93,23 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _quiet_device_select_layer() -> None:
+    """Keeps Mesa's Vulkan device-select layer from printing "XDG_RUNTIME_DIR is invalid".
+
+    The layer asks the Wayland compositor for its GPU while listing devices; without
+    XDG_RUNTIME_DIR (headless servers, CI) there is none to ask. ukiyoe ranks adapters itself,
+    so the layer's ordering is not needed. Only the command line, which owns its process, sets
+    this; the library never changes the environment.
+    """
+    steered = ("XDG_RUNTIME_DIR", "NODEVICE_SELECT", "MESA_VK_DEVICE_SELECT", "DRI_PRIME")
+    if not any(os.environ.get(name) for name in steered):
+        os.environ["NODEVICE_SELECT"] = "1"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Runs the command line; returns the exit status."""
     args = _parser().parse_args(argv)
+    _quiet_device_select_layer()
     try:
         return _COMMANDS[args.command](args)
     except (ValueError, FileNotFoundError) as error:

@@ -1199,9 +1199,13 @@ fn a_pattern_larger_than_the_device_allows_is_refused() {
     let Some(shared) = context() else { return };
     // A device of its own with the downlevel 2048-texel limit, on a fresh adapter of the same
     // name (an adapter opens one device).
-    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
     let info = shared.adapter().get_info();
-    let adapter = pollster::block_on(instance.enumerate_adapters(wgpu::Backends::all()))
+    // Only the shared adapter's backend, so no other API is started for this test.
+    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+        backends: info.backend.into(),
+        ..wgpu::InstanceDescriptor::new_without_display_handle()
+    });
+    let adapter = pollster::block_on(instance.enumerate_adapters(info.backend.into()))
         .into_iter()
         .find(|a| a.get_info().name == info.name && a.get_info().backend == info.backend)
         .expect("the shared adapter enumerates again");

@@ -8,7 +8,10 @@ use crate::style::{Fill, PatternSource, Shading};
 use super::bindings::{Bindings, Layouts};
 use super::context::RenderContext;
 use super::meshes::{MeshCache, POSITION_LAYOUT};
-use super::pipelines::{output_constants, target, triangles, FormatPipelines, PipelineKey};
+use super::pipelines::{
+    build_pipeline, output_constants, target, triangles, FormatPipelines, PipelineKey,
+    PipelineParts,
+};
 use super::reference::depth_stencil;
 
 /// Pipeline variants, one per fill (Bokashi 2 twice, per vertex and per fragment).
@@ -56,50 +59,33 @@ fn build(
         ("FILL", fill as f64),
         ("PHONG", if phong { 1.0 } else { 0.0 }),
     ];
-    let options = wgpu::PipelineCompilationOptions {
-        constants: &constants,
-        ..Default::default()
-    };
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("colour"),
-        layout: Some(layout),
-        vertex: wgpu::VertexState {
+    build_pipeline(
+        device,
+        PipelineParts {
+            label: "colour",
+            layout,
             module,
-            entry_point: Some("vs_colour"),
-            compilation_options: options.clone(),
+            vertex_entry: "vs_colour",
             buffers: &[Some(POSITION_LAYOUT)],
+            primitive: triangles(key.cull),
+            // LessEqual: the front surface must pass against the reference depth it may start
+            // from, which equals its own depth when the bias is 0.
+            depth_stencil: Some(depth_stencil(
+                Default::default(),
+                true,
+                wgpu::CompareFunction::LessEqual,
+            )),
+            fragment: Some(("fs_colour", &target(key.format, None))),
+            constants: &constants,
         },
-        primitive: triangles(key.cull),
-        // LessEqual: the front surface must pass against the reference depth it may start from,
-        // which equals its own depth when the bias is 0.
-        depth_stencil: Some(depth_stencil(
-            Default::default(),
-            true,
-            wgpu::CompareFunction::LessEqual,
-        )),
-        multisample: Default::default(),
-        fragment: Some(wgpu::FragmentState {
-            module,
-            entry_point: Some("fs_colour"),
-            compilation_options: options,
-            targets: &target(key.format, None),
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
+    )
 }
 
 impl ColourPass {
     pub fn new(context: &RenderContext, layouts: &Layouts) -> Result<Self> {
-        let device = context.device();
-        let module = context.shader("colour")?;
-        let layout = layouts.pipeline_layout(
-            device,
-            "colour",
-            &[&layouts.frame, &layouts.object, &layouts.texture],
-        );
+        let groups = [&layouts.frame, &layouts.object, &layouts.texture];
         Ok(Self {
-            pipelines: FormatPipelines::new(module, layout, build),
+            pipelines: FormatPipelines::new(context, layouts, "colour", &groups, build)?,
         })
     }
 
@@ -141,9 +127,7 @@ impl ColourPass {
             pass.set_pipeline(&self.pipelines.get(device, key));
             pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
             pass.set_bind_group(2, pattern, &[]);
-            pass.set_vertex_buffer(0, mesh.positions.slice(..));
-            pass.set_index_buffer(mesh.triangles.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+            mesh.draw(pass);
         }
     }
 }

@@ -40,8 +40,26 @@ impl std::fmt::Debug for RenderContext {
     }
 }
 
-fn new_instance() -> wgpu::Instance {
-    wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env())
+/// The backend sets to try, in turn: `WGPU_BACKEND` alone when it is set, else the native APIs
+/// and, only when they open nothing, GL, so that EGL (and its probing of display servers) is
+/// not started when it will not be used.
+fn backend_tiers() -> Vec<wgpu::Backends> {
+    match wgpu::Backends::from_env() {
+        Some(backends) => vec![backends],
+        None => vec![wgpu::Backends::PRIMARY, wgpu::Backends::GL],
+    }
+}
+
+/// An instance of `backends` with the other options from the environment, tied to `display`
+/// when it will create surfaces.
+pub(crate) fn new_instance(
+    backends: wgpu::Backends,
+    display: Option<Box<dyn wgpu::wgt::WgpuHasDisplayHandle>>,
+) -> wgpu::Instance {
+    let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+    descriptor.backends = backends;
+    descriptor.display = display;
+    wgpu::Instance::new(descriptor)
 }
 
 fn describe(info: &wgpu::AdapterInfo) -> String {
@@ -68,6 +86,7 @@ fn backend_rank(b: wgpu::Backend) -> u8 {
     }
 }
 
+/// The adapters of `instance`, best first.
 fn enumerate(instance: &wgpu::Instance) -> Vec<wgpu::Adapter> {
     let mut adapters = pollster::block_on(instance.enumerate_adapters(wgpu::Backends::all()));
     // Stable, so equally ranked adapters keep the driver's order.
@@ -81,55 +100,107 @@ fn enumerate(instance: &wgpu::Instance) -> Vec<wgpu::Adapter> {
     adapters
 }
 
-/// Every adapter this machine offers, best first, as "name (backend, device type)".
+/// The adapters the renderer chooses from, best first, as "name (backend, device type)":
+/// those of the first backend set that has any (so GL is listed only without a native API).
 pub fn list_adapters() -> Vec<String> {
-    enumerate(&new_instance())
+    backend_tiers()
+        .into_iter()
+        .map(|backends| enumerate(&new_instance(backends, None)))
+        .find(|adapters| !adapters.is_empty())
+        .unwrap_or_default()
         .iter()
         .map(|a| describe(&a.get_info()))
         .collect()
 }
 
-impl RenderContext {
-    /// Opens the best adapter (real GPUs before software ones), or the one whose name contains
-    /// `UKIYOE_ADAPTER` (case-insensitive) when that is set.
-    pub fn new() -> Result<Arc<Self>> {
-        let instance = new_instance();
+/// `UKIYOE_ADAPTER`, lower-cased, when it is set to something.
+fn wanted_adapter() -> Option<String> {
+    std::env::var(ADAPTER_ENV)
+        .ok()
+        .map(|w| w.trim().to_lowercase())
+        .filter(|w| !w.is_empty())
+}
+
+/// A device opened by [`open_device`], with the instance and per-instance state it came from.
+pub(crate) struct Opened<S> {
+    pub instance: wgpu::Instance,
+    pub adapter: wgpu::Adapter,
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub state: S,
+}
+
+/// Opens a device on the best adapter that `usable` accepts and whose name contains
+/// `UKIYOE_ADAPTER` (case-insensitive) when that is set, trying each backend set of
+/// [`backend_tiers`] in turn. `instance_for` makes a set's instance and what belongs to it (the
+/// viewer's surface); `usable_means` says in the error what `usable` asked for.
+pub(crate) fn open_device<S>(
+    mut instance_for: impl FnMut(wgpu::Backends) -> (wgpu::Instance, S),
+    usable: impl Fn(&wgpu::Adapter, &S) -> bool,
+    usable_means: &str,
+) -> Result<Opened<S>> {
+    let wanted = wanted_adapter();
+    let mut found = Vec::new();
+    let mut failures = Vec::new();
+    for backends in backend_tiers() {
+        let (instance, state) = instance_for(backends);
         let adapters = enumerate(&instance);
-        let found: Vec<String> = adapters.iter().map(|a| describe(&a.get_info())).collect();
-        let wanted = std::env::var(ADAPTER_ENV)
-            .ok()
-            .filter(|w| !w.trim().is_empty());
-        let candidates: Vec<wgpu::Adapter> = match &wanted {
-            Some(w) => {
-                let w = w.to_lowercase();
-                adapters
-                    .into_iter()
-                    .filter(|a| a.get_info().name.to_lowercase().contains(&w))
-                    .collect()
-            }
-            None => adapters,
-        };
-        let mut failures = Vec::new();
+        found.extend(adapters.iter().map(|a| describe(&a.get_info())));
+        let candidates = adapters.into_iter().filter(|a| {
+            usable(a, &state)
+                && wanted
+                    .as_ref()
+                    .is_none_or(|w| a.get_info().name.to_lowercase().contains(w))
+        });
         for adapter in candidates {
             let info = adapter.get_info();
             match pollster::block_on(adapter.request_device(&device_descriptor(&adapter))) {
                 Ok((device, queue)) => {
-                    return Ok(Self::from_wgpu(instance, adapter, device, queue))
+                    return Ok(Opened {
+                        instance,
+                        adapter,
+                        device,
+                        queue,
+                        state,
+                    })
                 }
                 Err(e) => failures.push(format!("{}: {e}", describe(&info))),
             }
         }
-        let found = if found.is_empty() {
-            "no adapters at all".to_string()
-        } else {
-            format!("found {}", found.join(", "))
-        };
-        let tried = match (&wanted, failures.is_empty()) {
-            (Some(w), true) => format!("{ADAPTER_ENV}={w:?} matched none; {found}"),
-            (_, true) => found,
-            (_, false) => format!("{found}; could not open {}", failures.join("; ")),
-        };
-        Err(Error::NoAdapter { tried })
+    }
+    let found = if found.is_empty() {
+        "no adapters at all".to_string()
+    } else {
+        format!("found {}", found.join(", "))
+    };
+    let tried = match (&wanted, failures.is_empty()) {
+        (_, false) => format!("{found}; could not open {}", failures.join("; ")),
+        (None, true) if usable_means.is_empty() => found,
+        (wanted, true) => {
+            let named = wanted.as_ref().map_or(String::new(), |w| {
+                format!(" named like {ADAPTER_ENV}={w:?}")
+            });
+            format!("no adapter{named}{usable_means}; {found}")
+        }
+    };
+    Err(Error::NoAdapter { tried })
+}
+
+impl RenderContext {
+    /// Opens the best adapter (real GPUs before software ones, native APIs before GL), or the
+    /// one whose name contains `UKIYOE_ADAPTER` (case-insensitive) when that is set.
+    pub fn new() -> Result<Arc<Self>> {
+        let opened = open_device(
+            |backends| (new_instance(backends, None), ()),
+            |_, _| true,
+            "",
+        )?;
+        Ok(Self::from_wgpu(
+            opened.instance,
+            opened.adapter,
+            opened.device,
+            opened.queue,
+        ))
     }
 
     /// Wraps a device opened elsewhere (the viewer's). Installs handlers that record device
@@ -249,6 +320,31 @@ impl RenderContext {
             .poll(wgpu::PollType::wait_indefinitely())
             .map(|_| ())
             .map_err(|e| Error::Device(format!("waiting for the GPU: {e}")))
+    }
+
+    /// Writes `bytes` to the start of `buffer`, first replacing it with a larger one (a power
+    /// of two, at least 1 KiB, with `usage` and copies in) when they do not fit.
+    pub(crate) fn upload(
+        &self,
+        buffer: &mut Option<wgpu::Buffer>,
+        label: &str,
+        usage: wgpu::BufferUsages,
+        bytes: &[u8],
+    ) {
+        if buffer
+            .as_ref()
+            .is_none_or(|b| b.size() < bytes.len() as u64)
+        {
+            *buffer = Some(self.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: (bytes.len() as u64).next_power_of_two().max(1024),
+                usage: usage | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }));
+        }
+        if let (Some(b), false) = (buffer, bytes.is_empty()) {
+            self.queue.write_buffer(b, 0, bytes);
+        }
     }
 
     /// Compiles one pass's shader; a compile error becomes [`Error::Shader`].

@@ -4,7 +4,9 @@ use crate::error::Result;
 
 use super::bindings::Layouts;
 use super::context::RenderContext;
-use super::pipelines::{output_constants, target, FormatPipelines, PipelineKey};
+use super::pipelines::{
+    build_pipeline, output_constants, target, FormatPipelines, PipelineKey, PipelineParts,
+};
 
 #[derive(Debug)]
 pub(crate) struct DebugIdsPass {
@@ -17,46 +19,28 @@ fn build(
     layout: &wgpu::PipelineLayout,
     key: PipelineKey,
 ) -> wgpu::RenderPipeline {
-    let constants = output_constants(key.format);
-    let options = wgpu::PipelineCompilationOptions {
-        constants: &constants,
-        ..Default::default()
-    };
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("debug ids"),
-        layout: Some(layout),
-        vertex: wgpu::VertexState {
+    build_pipeline(
+        device,
+        PipelineParts {
+            label: "debug ids",
+            layout,
             module,
-            entry_point: Some("vs_ids"),
-            compilation_options: options.clone(),
+            vertex_entry: "vs_ids",
             buffers: &[],
+            primitive: Default::default(),
+            depth_stencil: None,
+            fragment: Some(("fs_ids", &target(key.format, None))),
+            constants: &output_constants(key.format),
         },
-        primitive: Default::default(),
-        depth_stencil: None,
-        multisample: Default::default(),
-        fragment: Some(wgpu::FragmentState {
-            module,
-            entry_point: Some("fs_ids"),
-            compilation_options: options,
-            targets: &target(key.format, None),
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
+    )
 }
 
 impl DebugIdsPass {
     pub fn new(context: &RenderContext, layouts: &Layouts) -> Result<Self> {
-        let device = context.device();
-        let module = context.shader("debug_ids")?;
         // Group 1 is unused; group 2 holds the id texture.
-        let layout = layouts.pipeline_layout(
-            device,
-            "debug ids",
-            &[&layouts.frame, &layouts.object, &layouts.id_texture],
-        );
+        let groups = [&layouts.frame, &layouts.object, &layouts.id_texture];
         Ok(Self {
-            pipelines: FormatPipelines::new(module, layout, build),
+            pipelines: FormatPipelines::new(context, layouts, "debug_ids", &groups, build)?,
         })
     }
 

@@ -15,11 +15,20 @@ use super::pipelines::Cull;
 #[derive(Debug)]
 pub(crate) struct GpuMesh {
     mesh: Weak<Mesh>,
-    pub positions: wgpu::Buffer,
-    pub triangles: wgpu::Buffer,
-    pub index_count: u32,
+    positions: wgpu::Buffer,
+    triangles: wgpu::Buffer,
+    index_count: u32,
     /// The faces that can never be seen (see [`hidden_faces`]).
     pub cull: Cull,
+}
+
+impl GpuMesh {
+    /// Draws all the triangles once, positions in vertex buffer slot 0.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+        pass.set_vertex_buffer(0, self.positions.slice(..));
+        pass.set_index_buffer(self.triangles.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..self.index_count, 0, 0..1);
+    }
 }
 
 /// Vertex layout of [`GpuMesh::positions`]: one `vec3<f32>` at location 0.

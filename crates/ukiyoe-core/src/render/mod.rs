@@ -6,7 +6,7 @@
 
 mod bindings;
 mod colour;
-mod context;
+pub(crate) mod context;
 mod debug_ids;
 pub(crate) mod gpu_data;
 mod meshes;
@@ -14,7 +14,7 @@ mod objects;
 mod paper;
 mod pipelines;
 mod plain;
-mod readback;
+pub(crate) mod readback;
 mod reference;
 mod renderer;
 pub mod shaders;

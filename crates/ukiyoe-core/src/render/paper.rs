@@ -6,7 +6,9 @@ use crate::error::Result;
 
 use super::bindings::Layouts;
 use super::context::RenderContext;
-use super::pipelines::{output_constants, target, FormatPipelines, PipelineKey};
+use super::pipelines::{
+    build_pipeline, output_constants, target, FormatPipelines, PipelineKey, PipelineParts,
+};
 use super::reference::depth_stencil;
 
 /// Variants: drawn alone, or inside the colour pass's render pass (with its depth attachment,
@@ -25,42 +27,27 @@ fn build(
     layout: &wgpu::PipelineLayout,
     key: PipelineKey,
 ) -> wgpu::RenderPipeline {
-    let constants = output_constants(key.format);
-    let options = wgpu::PipelineCompilationOptions {
-        constants: &constants,
-        ..Default::default()
-    };
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("paper"),
-        layout: Some(layout),
-        vertex: wgpu::VertexState {
+    build_pipeline(
+        device,
+        PipelineParts {
+            label: "paper",
+            layout,
             module,
-            entry_point: Some("vs_paper"),
-            compilation_options: options.clone(),
+            vertex_entry: "vs_paper",
             buffers: &[],
+            primitive: Default::default(),
+            depth_stencil: (key.variant == WITH_DEPTH)
+                .then(|| depth_stencil(Default::default(), false, wgpu::CompareFunction::Always)),
+            fragment: Some(("fs_paper", &target(key.format, None))),
+            constants: &output_constants(key.format),
         },
-        primitive: Default::default(),
-        depth_stencil: (key.variant == WITH_DEPTH)
-            .then(|| depth_stencil(Default::default(), false, wgpu::CompareFunction::Always)),
-        multisample: Default::default(),
-        fragment: Some(wgpu::FragmentState {
-            module,
-            entry_point: Some("fs_paper"),
-            compilation_options: options,
-            targets: &target(key.format, None),
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
+    )
 }
 
 impl PaperPass {
     pub fn new(context: &RenderContext, layouts: &Layouts) -> Result<Self> {
-        let device = context.device();
-        let module = context.shader("paper")?;
-        let layout = layouts.pipeline_layout(device, "paper", &[&layouts.frame]);
         Ok(Self {
-            pipelines: FormatPipelines::new(module, layout, build),
+            pipelines: FormatPipelines::new(context, layouts, "paper", &[&layouts.frame], build)?,
         })
     }
 

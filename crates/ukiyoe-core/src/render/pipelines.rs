@@ -2,8 +2,16 @@
 //! offscreen RGBA8 image, or the viewer's surface format), each face culling a mesh allows and
 //! each variant of the pass (a fill or a brush, as WGSL `override` constants, so every object
 //! runs only its own style's code; CPU drivers pay for every instruction).
+//!
+//! Also the descriptor boilerplate the passes share: the pipeline descriptor, render passes and
+//! their target textures; each pass's file fills in only what makes it different.
 
 use std::collections::HashMap;
+
+use crate::error::Result;
+
+use super::bindings::Layouts;
+use super::context::RenderContext;
 
 /// Which faces a draw may skip: `Some` only for closed, consistently wound meshes.
 pub(crate) type Cull = Option<wgpu::Face>;
@@ -44,17 +52,20 @@ pub(crate) struct FormatPipelines {
 }
 
 impl FormatPipelines {
+    /// The pipelines of `pass` (its shader's stem), laid out with bind `groups` in order.
     pub fn new(
-        module: wgpu::ShaderModule,
-        layout: wgpu::PipelineLayout,
+        context: &RenderContext,
+        layouts: &Layouts,
+        pass: &'static str,
+        groups: &[&wgpu::BindGroupLayout],
         build: BuildPipeline,
-    ) -> Self {
-        Self {
-            module,
-            layout,
+    ) -> Result<Self> {
+        Ok(Self {
+            module: context.shader(pass)?,
+            layout: layouts.pipeline_layout(context.device(), pass, groups),
             build,
             pipelines: HashMap::new(),
-        }
+        })
     }
 
     /// The pipeline for `key`, built the first time it is asked for.
@@ -96,4 +107,110 @@ pub(crate) fn target(
         blend,
         write_mask: wgpu::ColorWrites::ALL,
     })]
+}
+
+/// What sets one pass's pipeline apart; [`build_pipeline`] fills in the rest (no multisampling,
+/// no multiview, no cache, the same constants for both stages).
+pub(crate) struct PipelineParts<'a> {
+    pub label: &'a str,
+    pub layout: &'a wgpu::PipelineLayout,
+    pub module: &'a wgpu::ShaderModule,
+    pub vertex_entry: &'a str,
+    pub buffers: &'a [Option<wgpu::VertexBufferLayout<'a>>],
+    pub primitive: wgpu::PrimitiveState,
+    pub depth_stencil: Option<wgpu::DepthStencilState>,
+    /// The fragment entry point and its colour targets; `None` for depth-only pipelines.
+    pub fragment: Option<(&'a str, &'a [Option<wgpu::ColorTargetState>])>,
+    /// Values of the shader's `override` constants.
+    pub constants: &'a [(&'a str, f64)],
+}
+
+pub(crate) fn build_pipeline(
+    device: &wgpu::Device,
+    parts: PipelineParts<'_>,
+) -> wgpu::RenderPipeline {
+    let options = wgpu::PipelineCompilationOptions {
+        constants: parts.constants,
+        ..Default::default()
+    };
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(parts.label),
+        layout: Some(parts.layout),
+        vertex: wgpu::VertexState {
+            module: parts.module,
+            entry_point: Some(parts.vertex_entry),
+            compilation_options: options.clone(),
+            buffers: parts.buffers,
+        },
+        primitive: parts.primitive,
+        depth_stencil: parts.depth_stencil,
+        multisample: Default::default(),
+        fragment: parts.fragment.map(|(entry, targets)| wgpu::FragmentState {
+            module: parts.module,
+            entry_point: Some(entry),
+            compilation_options: options,
+            targets,
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// A render pass with an optional colour attachment (`view`, loaded by `load`, stored) and an
+/// optional depth attachment (`view`, loaded and stored as given).
+pub(crate) fn begin_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    label: &str,
+    colour: Option<(&wgpu::TextureView, wgpu::LoadOp<wgpu::Color>)>,
+    depth: Option<(&wgpu::TextureView, wgpu::LoadOp<f32>, wgpu::StoreOp)>,
+) -> wgpu::RenderPass<'e> {
+    let colour = [colour.map(|(view, load)| wgpu::RenderPassColorAttachment {
+        view,
+        depth_slice: None,
+        resolve_target: None,
+        ops: wgpu::Operations {
+            load,
+            store: wgpu::StoreOp::Store,
+        },
+    })];
+    // No colour means no slot at all (a depth-only pass), not an empty one.
+    let colour_attachments: &[_] = if colour[0].is_some() { &colour } else { &[] };
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: colour_attachments,
+        depth_stencil_attachment: depth.map(|(view, load, store)| {
+            wgpu::RenderPassDepthStencilAttachment {
+                view,
+                depth_ops: Some(wgpu::Operations { load, store }),
+                stencil_ops: None,
+            }
+        }),
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
+}
+
+/// A single-sampled 2D texture without mips, to render into or copy.
+pub(crate) fn target_texture(
+    device: &wgpu::Device,
+    label: &str,
+    (width, height): (u32, u32),
+    format: wgpu::TextureFormat,
+    usage: wgpu::TextureUsages,
+) -> wgpu::Texture {
+    device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage,
+        view_formats: &[],
+    })
 }

@@ -7,7 +7,10 @@ use crate::scene::Scene;
 use super::bindings::{Bindings, Layouts};
 use super::context::RenderContext;
 use super::meshes::{MeshCache, POSITION_LAYOUT};
-use super::pipelines::{output_constants, target, triangles, FormatPipelines, PipelineKey};
+use super::pipelines::{
+    build_pipeline, output_constants, target, triangles, FormatPipelines, PipelineKey,
+    PipelineParts,
+};
 use super::reference::depth_stencil;
 
 #[derive(Debug)]
@@ -21,45 +24,31 @@ fn build(
     layout: &wgpu::PipelineLayout,
     key: PipelineKey,
 ) -> wgpu::RenderPipeline {
-    let constants = output_constants(key.format);
-    let options = wgpu::PipelineCompilationOptions {
-        constants: &constants,
-        ..Default::default()
-    };
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("plain"),
-        layout: Some(layout),
-        vertex: wgpu::VertexState {
+    build_pipeline(
+        device,
+        PipelineParts {
+            label: "plain",
+            layout,
             module,
-            entry_point: Some("vs_plain"),
-            compilation_options: options.clone(),
+            vertex_entry: "vs_plain",
             buffers: &[Some(POSITION_LAYOUT)],
+            primitive: triangles(key.cull),
+            depth_stencil: Some(depth_stencil(
+                Default::default(),
+                true,
+                wgpu::CompareFunction::Less,
+            )),
+            fragment: Some(("fs_plain", &target(key.format, None))),
+            constants: &output_constants(key.format),
         },
-        primitive: triangles(key.cull),
-        depth_stencil: Some(depth_stencil(
-            Default::default(),
-            true,
-            wgpu::CompareFunction::Less,
-        )),
-        multisample: Default::default(),
-        fragment: Some(wgpu::FragmentState {
-            module,
-            entry_point: Some("fs_plain"),
-            compilation_options: options,
-            targets: &target(key.format, None),
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
+    )
 }
 
 impl PlainPass {
     pub fn new(context: &RenderContext, layouts: &Layouts) -> Result<Self> {
-        let device = context.device();
-        let module = context.shader("plain")?;
-        let layout = layouts.pipeline_layout(device, "plain", &[&layouts.frame, &layouts.object]);
+        let groups = [&layouts.frame, &layouts.object];
         Ok(Self {
-            pipelines: FormatPipelines::new(module, layout, build),
+            pipelines: FormatPipelines::new(context, layouts, "plain", &groups, build)?,
         })
     }
 
@@ -86,9 +75,7 @@ impl PlainPass {
             };
             pass.set_pipeline(&self.pipelines.get(device, key));
             pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
-            pass.set_vertex_buffer(0, mesh.positions.slice(..));
-            pass.set_index_buffer(mesh.triangles.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+            mesh.draw(pass);
         }
     }
 }

@@ -109,10 +109,8 @@ impl Readback {
     /// The copied RGBA8 pixels, tight rows top first (after the copy's submission).
     pub fn read_bytes(&mut self, context: &RenderContext) -> Result<Vec<u8>> {
         self.read_with(context, |data, row, padded, height| {
-            let mut out = Vec::with_capacity(row * height);
-            for r in data.chunks(padded).take(height) {
-                out.extend_from_slice(&r[..row]);
-            }
+            let mut out = vec![0u8; row * height];
+            remove_padding(data, row, padded, &mut out);
             out
         })
     }

@@ -9,7 +9,9 @@ use super::bindings::{Bindings, Layouts};
 use super::context::RenderContext;
 use super::gpu_data::EdgeInstance;
 use super::meshes::{MeshCache, POSITION_LAYOUT};
-use super::pipelines::{triangles, Cull};
+use super::pipelines::{
+    begin_pass, build_pipeline, target, target_texture, triangles, Cull, PipelineParts,
+};
 use super::readback::Readback;
 use crate::error::Result;
 
@@ -88,63 +90,50 @@ impl ReferencePass {
         let layout =
             layouts.pipeline_layout(device, "reference", &[&layouts.frame, &layouts.object]);
         let depth_pipeline = |cull: Cull| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("reference depth"),
-                layout: Some(&layout),
-                vertex: wgpu::VertexState {
+            build_pipeline(
+                device,
+                PipelineParts {
+                    label: "reference depth",
+                    layout: &layout,
                     module: &module,
-                    entry_point: Some("vs_depth"),
-                    compilation_options: Default::default(),
+                    vertex_entry: "vs_depth",
                     buffers: &[Some(POSITION_LAYOUT)],
+                    primitive: triangles(cull),
+                    depth_stencil: Some(depth_stencil(
+                        wgpu::DepthBiasState {
+                            constant: options.depth_bias,
+                            slope_scale: options.depth_bias_slope,
+                            clamp: 0.0,
+                        },
+                        true,
+                        wgpu::CompareFunction::Less,
+                    )),
+                    fragment: None,
+                    constants: &[],
                 },
-                primitive: triangles(cull),
-                depth_stencil: Some(depth_stencil(
-                    wgpu::DepthBiasState {
-                        constant: options.depth_bias,
-                        slope_scale: options.depth_bias_slope,
-                        clamp: 0.0,
-                    },
-                    true,
-                    wgpu::CompareFunction::Less,
-                )),
-                multisample: Default::default(),
-                fragment: None,
-                multiview_mask: None,
-                cache: None,
-            })
+            )
         };
-        let edge_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("reference edges"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
+        let edge_pipeline = build_pipeline(
+            device,
+            PipelineParts {
+                label: "reference edges",
+                layout: &layout,
                 module: &module,
-                entry_point: Some("vs_edge"),
-                compilation_options: Default::default(),
+                vertex_entry: "vs_edge",
                 buffers: &[Some(EDGE_LAYOUT)],
+                primitive: wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::LineList,
+                    ..Default::default()
+                },
+                depth_stencil: Some(depth_stencil(
+                    Default::default(),
+                    false,
+                    wgpu::CompareFunction::LessEqual,
+                )),
+                fragment: Some(("fs_edge", &target(ID_FORMAT, None))),
+                constants: &[],
             },
-            primitive: wgpu::PrimitiveState {
-                topology: wgpu::PrimitiveTopology::LineList,
-                ..Default::default()
-            },
-            depth_stencil: Some(depth_stencil(
-                Default::default(),
-                false,
-                wgpu::CompareFunction::LessEqual,
-            )),
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_edge"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: ID_FORMAT,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        );
         Ok(Self {
             depth_pipelines: CULLS.iter().map(|&c| depth_pipeline(c)).collect(),
             edge_pipeline,
@@ -162,22 +151,8 @@ impl ReferencePass {
             .as_ref()
             .is_none_or(|t| (t.ids.width(), t.ids.height()) != (width, height));
         if stale {
-            let size = wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            };
             let texture = |label, format, usage| {
-                device.create_texture(&wgpu::TextureDescriptor {
-                    label: Some(label),
-                    size,
-                    mip_level_count: 1,
-                    sample_count: 1,
-                    dimension: wgpu::TextureDimension::D2,
-                    format,
-                    usage,
-                    view_formats: &[],
-                })
+                target_texture(device, label, (width, height), format, usage)
             };
             let ids = texture(
                 "reference ids",
@@ -242,23 +217,12 @@ impl ReferencePass {
                 });
             }
         }
-        let bytes: &[u8] = bytemuck::cast_slice(&self.records);
-        let device = context.device();
-        if self
-            .edges
-            .as_ref()
-            .is_none_or(|b| b.size() < bytes.len() as u64)
-        {
-            self.edges = Some(device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("important edges"),
-                size: (bytes.len() as u64).next_power_of_two().max(1024),
-                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            }));
-        }
-        if let (Some(buffer), false) = (&self.edges, bytes.is_empty()) {
-            context.queue().write_buffer(buffer, 0, bytes);
-        }
+        context.upload(
+            &mut self.edges,
+            "important edges",
+            wgpu::BufferUsages::VERTEX,
+            bytemuck::cast_slice(&self.records),
+        );
     }
 
     /// Records the depth and edge passes at the options' reference size and the copy of the
@@ -276,21 +240,16 @@ impl ReferencePass {
         self.ensure_targets(device, options.reference_size());
         let Some(targets) = &self.targets else { return };
         {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("reference depth"),
-                color_attachments: &[],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &targets.depth_view,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Store,
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let mut pass = begin_pass(
+                encoder,
+                "reference depth",
+                None,
+                Some((
+                    &targets.depth_view,
+                    wgpu::LoadOp::Clear(1.0),
+                    wgpu::StoreOp::Store,
+                )),
+            );
             pass.set_bind_group(0, &bindings.frame, &[]);
             for (index, object) in scene.objects.iter().enumerate() {
                 let Some(mesh) = meshes.get(&object.mesh).filter(|_| object.visible) else {
@@ -299,39 +258,24 @@ impl ReferencePass {
                 let cull = CULLS.iter().position(|&c| c == mesh.cull).unwrap_or(0);
                 pass.set_pipeline(&self.depth_pipelines[cull]);
                 pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
-                pass.set_vertex_buffer(0, mesh.positions.slice(..));
-                pass.set_index_buffer(mesh.triangles.slice(..), wgpu::IndexFormat::Uint32);
-                pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+                mesh.draw(&mut pass);
             }
         }
         {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("reference edges"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &targets.ids_view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &targets.depth_view,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Load,
-                        store: if keep_depth {
-                            wgpu::StoreOp::Store
-                        } else {
-                            wgpu::StoreOp::Discard
-                        },
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let store_depth = if keep_depth {
+                wgpu::StoreOp::Store
+            } else {
+                wgpu::StoreOp::Discard
+            };
+            let mut pass = begin_pass(
+                encoder,
+                "reference edges",
+                Some((
+                    &targets.ids_view,
+                    wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                )),
+                Some((&targets.depth_view, wgpu::LoadOp::Load, store_depth)),
+            );
             if let Some(edges) = &self.edges {
                 pass.set_pipeline(&self.edge_pipeline);
                 pass.set_bind_group(0, &bindings.frame, &[]);

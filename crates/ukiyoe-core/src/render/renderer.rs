@@ -21,6 +21,7 @@ use super::debug_ids::DebugIdsPass;
 use super::meshes::MeshCache;
 use super::objects::{draw_order, frame_uniforms, object_uniforms};
 use super::paper::{self, PaperPass};
+use super::pipelines::{begin_pass, target_texture};
 use super::plain::PlainPass;
 use super::readback::Readback;
 use super::reference::{depth_is_reusable, ReferencePass, DEPTH_FORMAT};
@@ -208,23 +209,8 @@ impl Renderer {
             return;
         }
         let device = self.context.device();
-        let size = wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        };
-        let texture = |label, format, usage| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size,
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
+        let texture =
+            |label, format, usage| target_texture(device, label, (width, height), format, usage);
         let colour = texture(
             "output",
             OUTPUT_FORMAT,
@@ -293,41 +279,21 @@ impl Renderer {
         {
             return sheet.clone();
         }
-        let sheet = self
-            .context
-            .device()
-            .create_texture(&wgpu::TextureDescriptor {
-                label: Some("paper sheet"),
-                size: wgpu::Extent3d {
-                    width,
-                    height,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-                view_formats: &[],
-            });
+        let sheet = target_texture(
+            self.context.device(),
+            "paper sheet",
+            (width, height),
+            format,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
         {
             let view = sheet.create_view(&Default::default());
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("paper sheet"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let mut pass = begin_pass(
+                encoder,
+                "paper sheet",
+                Some((&view, wgpu::LoadOp::Clear(wgpu::Color::BLACK))),
+                None,
+            );
             self.paper.draw(
                 self.context.device(),
                 &mut pass,
@@ -473,36 +439,22 @@ impl Renderer {
             );
         }
         {
-            let depth =
-                (debug == DebugView::Print).then_some(wgpu::RenderPassDepthStencilAttachment {
-                    view: depth_view,
-                    depth_ops: Some(wgpu::Operations {
-                        load: depth_load,
-                        store: wgpu::StoreOp::Discard,
-                    }),
-                    stencil_ops: None,
-                });
+            let depth = (debug == DebugView::Print).then_some((
+                depth_view,
+                depth_load,
+                wgpu::StoreOp::Discard,
+            ));
             let load = match ground {
                 Ground::Clear(colour) => wgpu::LoadOp::Clear(colour),
                 Ground::Sheet => wgpu::LoadOp::Load,
                 Ground::Draw => wgpu::LoadOp::Clear(wgpu::Color::BLACK),
             };
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("paper and colour"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: target,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load,
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: depth,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let mut pass = begin_pass(
+                &mut encoder,
+                "paper and colour",
+                Some((target, load)),
+                depth,
+            );
             if ground == Ground::Draw {
                 let variant = match debug {
                     DebugView::Print => paper::WITH_DEPTH,
@@ -547,22 +499,12 @@ impl Renderer {
         self.strokes.prepare(&context, scene, strips);
         let mut encoder = device.create_command_encoder(&Default::default());
         if debug != DebugView::ReferenceIds {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("strokes"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: target,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Load,
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let mut pass = begin_pass(
+                &mut encoder,
+                "strokes",
+                Some((target, wgpu::LoadOp::Load)),
+                None,
+            );
             self.strokes
                 .draw(device, &mut pass, format, scene, &self.bindings);
         }
@@ -644,29 +586,19 @@ impl Renderer {
             let [r, g, b] = self.options.background.map(f64::from);
             let mut encoder = device.create_command_encoder(&Default::default());
             {
-                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("plain"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &output.colour_view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                        view: &output.depth_view,
-                        depth_ops: Some(wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(1.0),
-                            store: wgpu::StoreOp::Discard,
-                        }),
-                        stencil_ops: None,
-                    }),
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
+                let mut pass = begin_pass(
+                    &mut encoder,
+                    "plain",
+                    Some((
+                        &output.colour_view,
+                        wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
+                    )),
+                    Some((
+                        &output.depth_view,
+                        wgpu::LoadOp::Clear(1.0),
+                        wgpu::StoreOp::Discard,
+                    )),
+                );
                 self.plain.draw(
                     device,
                     &mut pass,

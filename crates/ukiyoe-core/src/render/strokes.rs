@@ -8,7 +8,9 @@ use crate::style::Brush;
 
 use super::bindings::{Bindings, Layouts};
 use super::context::RenderContext;
-use super::pipelines::{output_constants, target, FormatPipelines, PipelineKey};
+use super::pipelines::{
+    build_pipeline, output_constants, target, FormatPipelines, PipelineKey, PipelineParts,
+};
 
 /// Keep in sync with `strips::StripVertex` and `StrokeIn` in `shaders/strokes.wgsl`; the
 /// `polyline` and `object` fields are not read by the shader.
@@ -49,69 +51,30 @@ fn build(
 ) -> wgpu::RenderPipeline {
     let [linear] = output_constants(key.format);
     let ink = if key.variant == INK_BRUSH { 1.0 } else { 0.0 };
-    let constants = [linear, ("INK_BRUSH", ink)];
-    let options = wgpu::PipelineCompilationOptions {
-        constants: &constants,
-        ..Default::default()
-    };
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("strokes"),
-        layout: Some(layout),
-        vertex: wgpu::VertexState {
+    build_pipeline(
+        device,
+        PipelineParts {
+            label: "strokes",
+            layout,
             module,
-            entry_point: Some("vs_stroke"),
-            compilation_options: options.clone(),
+            vertex_entry: "vs_stroke",
             buffers: &[Some(STRIP_LAYOUT)],
+            primitive: Default::default(),
+            depth_stencil: None,
+            fragment: Some((
+                "fs_stroke",
+                &target(key.format, Some(wgpu::BlendState::ALPHA_BLENDING)),
+            )),
+            constants: &[linear, ("INK_BRUSH", ink)],
         },
-        primitive: Default::default(),
-        depth_stencil: None,
-        multisample: Default::default(),
-        fragment: Some(wgpu::FragmentState {
-            module,
-            entry_point: Some("fs_stroke"),
-            compilation_options: options,
-            targets: &target(key.format, Some(wgpu::BlendState::ALPHA_BLENDING)),
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
-}
-
-/// Grows `buffer` to hold `bytes` and writes them.
-fn upload(
-    context: &RenderContext,
-    buffer: &mut Option<wgpu::Buffer>,
-    label: &str,
-    usage: wgpu::BufferUsages,
-    bytes: &[u8],
-) {
-    if buffer
-        .as_ref()
-        .is_none_or(|b| b.size() < bytes.len() as u64)
-    {
-        *buffer = Some(context.device().create_buffer(&wgpu::BufferDescriptor {
-            label: Some(label),
-            size: (bytes.len() as u64).next_power_of_two().max(1024),
-            usage: usage | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        }));
-    }
-    if let (Some(b), false) = (buffer, bytes.is_empty()) {
-        context.queue().write_buffer(b, 0, bytes);
-    }
+    )
 }
 
 impl StrokePass {
     pub fn new(context: &RenderContext, layouts: &Layouts) -> Result<Self> {
-        let device = context.device();
-        let module = context.shader("strokes")?;
-        let layout = layouts.pipeline_layout(
-            device,
-            "strokes",
-            &[&layouts.frame, &layouts.object, &layouts.texture],
-        );
+        let groups = [&layouts.frame, &layouts.object, &layouts.texture];
         Ok(Self {
-            pipelines: FormatPipelines::new(module, layout, build),
+            pipelines: FormatPipelines::new(context, layouts, "strokes", &groups, build)?,
             vertices: None,
             indices: None,
             sorted: Vec::new(),
@@ -156,15 +119,13 @@ impl StrokePass {
                 indices: (counts[o], counts[o + 1]),
             })
             .collect();
-        upload(
-            context,
+        context.upload(
             &mut self.vertices,
             "strip vertices",
             wgpu::BufferUsages::VERTEX,
             bytemuck::cast_slice(&strips.vertices),
         );
-        upload(
-            context,
+        context.upload(
             &mut self.indices,
             "strip indices",
             wgpu::BufferUsages::INDEX,

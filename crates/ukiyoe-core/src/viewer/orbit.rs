@@ -92,10 +92,10 @@ impl Orbit {
         if !(dx.is_finite() && dy.is_finite()) || height_px == 0 {
             return;
         }
-        let camera = self.camera();
         let world_per_px = self.view_height() / height_px as f32;
-        let right = camera.forward().cross(camera.up).normalize();
-        let up = right.cross(camera.forward());
+        // The first two rows of the view matrix are the screen's right and up in the world.
+        let view = self.camera().view();
+        let (right, up) = (view.row(0).truncate(), view.row(1).truncate());
         self.target += (right * -dx + up * dy) * world_per_px;
     }
 
@@ -189,6 +189,11 @@ mod tests {
         .unwrap()
     }
 
+    /// A camera at `eye` looking at the origin, with near 0.1 and far 10.
+    fn looking_at_origin(eye: Vec3, up: Vec3, projection: Projection) -> Camera {
+        Camera::look_at(eye, Vec3::ZERO, up, projection, 0.1, 10.0).unwrap()
+    }
+
     fn close(a: Vec3, b: Vec3) -> bool {
         (a - b).length() < 1e-4
     }
@@ -206,15 +211,7 @@ mod tests {
 
     #[test]
     fn orbit_respects_a_tilted_up_axis() {
-        let cam = Camera::look_at(
-            Vec3::new(5.0, 0.0, 0.0),
-            Vec3::ZERO,
-            Vec3::Z,
-            Projection::default(),
-            0.1,
-            10.0,
-        )
-        .unwrap();
+        let cam = looking_at_origin(Vec3::new(5.0, 0.0, 0.0), Vec3::Z, Projection::default());
         let mut orbit = Orbit::from_camera(&cam, BOUNDS);
         assert!(close(orbit.camera().eye, cam.eye));
         // A horizontal drag turns about the camera's up (+Z): the eye keeps its z.
@@ -273,15 +270,11 @@ mod tests {
 
     #[test]
     fn orthographic_zoom_scales_the_view_height() {
-        let cam = Camera::look_at(
+        let cam = looking_at_origin(
             Vec3::new(0.0, 0.0, 3.0),
-            Vec3::ZERO,
             Vec3::Y,
             Projection::Orthographic { height: 2.0 },
-            0.1,
-            10.0,
-        )
-        .unwrap();
+        );
         let mut orbit = Orbit::from_camera(&cam, BOUNDS);
         orbit.zoom(2.0);
         let Projection::Orthographic { height } = orbit.projection else {

@@ -12,7 +12,9 @@ use winit::window::Window;
 use crate::camera::Camera;
 use crate::error::{Error, Result};
 use crate::frame::RenderOptions;
-use crate::render::{DebugView, RenderContext, Renderer, ADAPTER_ENV};
+use crate::render::context::{new_instance, open_device};
+use crate::render::readback::Readback;
+use crate::render::{DebugView, RenderContext, Renderer};
 use crate::scene::Scene;
 
 use super::stats::FrameTimes;
@@ -35,6 +37,7 @@ pub struct Presenter {
     context: Arc<RenderContext>,
     /// The surface can be copied from (screenshots of the presented pixels).
     copyable: bool,
+    screenshot: Readback,
 }
 
 impl std::fmt::Debug for Presenter {
@@ -49,122 +52,6 @@ impl std::fmt::Debug for Presenter {
 
 fn ms_since(start: Instant) -> f64 {
     start.elapsed().as_secs_f64() * 1000.0
-}
-
-fn describe(info: &wgpu::AdapterInfo) -> String {
-    format!("{} ({:?}, {:?})", info.name, info.backend, info.device_type)
-}
-
-/// The adapters that can present to `surface`, best first (real GPUs, then CPU rasterisers),
-/// narrowed to names containing `UKIYOE_ADAPTER` when that is set.
-fn presentable_adapters(
-    instance: &wgpu::Instance,
-    surface: &wgpu::Surface<'_>,
-) -> Result<Vec<wgpu::Adapter>> {
-    let mut adapters = pollster::block_on(instance.enumerate_adapters(wgpu::Backends::all()));
-    adapters.sort_by_key(|a| {
-        let info = a.get_info();
-        let device = match info.device_type {
-            wgpu::DeviceType::DiscreteGpu => 0,
-            wgpu::DeviceType::IntegratedGpu => 1,
-            wgpu::DeviceType::VirtualGpu => 2,
-            wgpu::DeviceType::Other => 3,
-            wgpu::DeviceType::Cpu => 4,
-        };
-        let backend = u8::from(info.backend == wgpu::Backend::Gl);
-        (device, backend)
-    });
-    let found: Vec<String> = adapters.iter().map(|a| describe(&a.get_info())).collect();
-    let wanted = std::env::var(ADAPTER_ENV)
-        .ok()
-        .map(|w| w.trim().to_lowercase())
-        .filter(|w| !w.is_empty());
-    let chosen: Vec<wgpu::Adapter> = adapters
-        .into_iter()
-        .filter(|a| a.is_surface_supported(surface))
-        .filter(|a| {
-            wanted
-                .as_ref()
-                .is_none_or(|w| a.get_info().name.to_lowercase().contains(w))
-        })
-        .collect();
-    if chosen.is_empty() {
-        let found = if found.is_empty() {
-            "no adapters at all".to_string()
-        } else {
-            format!("found {}", found.join(", "))
-        };
-        let filter = wanted.map_or(String::new(), |w| {
-            format!(" named like {ADAPTER_ENV}={w:?}")
-        });
-        return Err(Error::NoAdapter {
-            tried: format!("none{filter} can present to the window; {found}"),
-        });
-    }
-    Ok(chosen)
-}
-
-/// The same limits as the renderer's own device (`render/context.rs`): downlevel-safe, raised
-/// to the adapter's texture size.
-fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
-    wgpu::DeviceDescriptor {
-        label: Some("ukiyoe viewer"),
-        required_features: wgpu::Features::empty(),
-        required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
-        ..Default::default()
-    }
-}
-
-/// Copies a 4-byte-per-pixel texture back to tight rows, top row first.
-fn read_rgba8(context: &RenderContext, texture: &wgpu::Texture) -> Result<Vec<u8>> {
-    let device = context.device();
-    let (width, height) = (texture.width(), texture.height());
-    let row = width * 4;
-    let padded =
-        row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let size = padded as u64 * height as u64;
-    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("viewer screenshot"),
-        size,
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-        label: Some("viewer screenshot"),
-    });
-    encoder.copy_texture_to_buffer(
-        texture.as_image_copy(),
-        wgpu::TexelCopyBufferInfo {
-            buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(padded),
-                rows_per_image: Some(height),
-            },
-        },
-        texture.size(),
-    );
-    context.queue().submit([encoder.finish()]);
-    let (sender, receiver) = std::sync::mpsc::channel();
-    buffer.map_async(wgpu::MapMode::Read, .., move |result| {
-        // The receiver outlives the wait below.
-        let _ = sender.send(result);
-    });
-    device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| Error::Readback(format!("waiting for the screenshot copy: {e}")))?;
-    receiver
-        .try_recv()
-        .map_err(|_| Error::Readback("the screenshot map callback did not run".into()))?
-        .map_err(|e| Error::Readback(e.to_string()))?;
-    let view = buffer
-        .get_mapped_range(..)
-        .map_err(|e| Error::Readback(e.to_string()))?;
-    let mut tight = Vec::with_capacity(row as usize * height as usize);
-    for line in view.chunks(padded as usize).take(height as usize) {
-        tight.extend_from_slice(&line[..row as usize]);
-    }
-    Ok(tight)
 }
 
 /// Fifo waits for the display; without vsync, Immediate (else Mailbox) does not. Fifo is
@@ -206,26 +93,42 @@ impl Presenter {
         options: RenderOptions,
         vsync: bool,
     ) -> Result<Self> {
-        let instance = wgpu::Instance::new(
-            wgpu::InstanceDescriptor::new_with_display_handle_from_env(Box::new(display)),
+        let mut made_surface = false;
+        let mut surface_errors = Vec::new();
+        let opened = open_device(
+            |backends| {
+                let instance = new_instance(backends, Some(Box::new(display.clone())));
+                // A backend set that cannot make a surface on this window has no adapter for it.
+                let surface = match instance.create_surface(Arc::clone(&window)) {
+                    Ok(surface) => Some(surface),
+                    Err(e) => {
+                        surface_errors.push(e.to_string());
+                        None
+                    }
+                };
+                made_surface |= surface.is_some();
+                (instance, surface)
+            },
+            |adapter, surface| {
+                surface
+                    .as_ref()
+                    .is_some_and(|s| adapter.is_surface_supported(s))
+            },
+            " can present to the window",
         );
-        let surface = instance.create_surface(window).map_err(|e| {
-            Error::Display(format!("cannot create a GPU surface on the window: {e}"))
-        })?;
-        let mut failures = Vec::new();
-        for adapter in presentable_adapters(&instance, &surface)? {
-            let info = adapter.get_info();
-            match pollster::block_on(adapter.request_device(&device_descriptor(&adapter))) {
-                Ok((device, queue)) => {
-                    let context = RenderContext::from_wgpu(instance, adapter, device, queue);
-                    return Self::with_context(context, surface, options, vsync);
-                }
-                Err(e) => failures.push(format!("{}: {e}", describe(&info))),
-            }
-        }
-        Err(Error::NoAdapter {
-            tried: format!("could not open {}", failures.join("; ")),
-        })
+        let no_surface = || {
+            Error::Display(format!(
+                "cannot create a GPU surface on the window: {}",
+                surface_errors.join("; ")
+            ))
+        };
+        let opened = opened.map_err(|e| if made_surface { e } else { no_surface() })?;
+        let Some(surface) = opened.state else {
+            return Err(no_surface());
+        };
+        let context =
+            RenderContext::from_wgpu(opened.instance, opened.adapter, opened.device, opened.queue);
+        Self::with_context(context, surface, options, vsync)
     }
 
     fn with_context(
@@ -272,6 +175,7 @@ impl Presenter {
             config,
             context,
             copyable,
+            screenshot: Readback::default(),
         })
     }
 
@@ -374,7 +278,13 @@ impl Presenter {
             return Ok(self.renderer.render_frame(scene, camera, false)?.image);
         }
         let context = Arc::clone(&self.context);
-        let mut pixels = context.capture(|| read_rgba8(&context, texture))?;
+        let mut pixels = context.capture(|| {
+            let device = context.device();
+            let mut encoder = device.create_command_encoder(&Default::default());
+            self.screenshot.copy(device, &mut encoder, texture, 4);
+            context.queue().submit([encoder.finish()]);
+            self.screenshot.read_bytes(&context)
+        })?;
         if matches!(
             self.config.format,
             wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
