@@ -29,16 +29,10 @@ struct ColourOut {
     @location(1) vertex_light: f32,
 }
 
-// eq. 10 summed over the lights and clamped: f = Σ (n̂ · d̂) s / |d|², d from the centre to the light.
+// eq. 10 summed over the lights and clamped: f = Σ (n̂ · d̂) s / |d|² = n̂ · Σ d̂ s / |d|², the
+// sum being the object's (render/objects.rs).
 fn sphere_light(n: vec3<f32>) -> f32 {
-    var f = 0.0;
-    for (var i = 0u; i < frame_data.light_count; i = i + 1u) {
-        let light = frame_data.lights[i];
-        let d = light.xyz - object_data.centre.xyz;
-        let d2 = max(dot(d, d), 1e-12);
-        f = f + dot(n, d * inverseSqrt(d2)) * light.w / d2;
-    }
-    return clamp(f, 0.0, 1.0);
+    return clamp(dot(n, object_data.light_sum.xyz), 0.0, 1.0);
 }
 
 fn safe_normalize(v: vec3<f32>) -> vec3<f32> {

@@ -6,8 +6,6 @@
 // Passes specialise their pipelines with `override` constants rather than branching on
 // uniforms: CPU drivers (lavapipe) pay for every instruction of a shader.
 
-const MAX_LIGHTS: u32 = 8u;
-
 // Whether the target stores linear values (an sRGB format), set per pipeline.
 override LINEAR_OUTPUT: bool = false;
 
@@ -17,12 +15,10 @@ struct FrameUniforms {
     background: vec4<f32>,
     // World position of the camera centre.
     eye: vec4<f32>,
-    light_count: u32,
     paper: u32,
     _pad0: u32,
     _pad1: u32,
-    // xyz: world position, w: strength.
-    lights: array<vec4<f32>, MAX_LIGHTS>,
+    _pad2: u32,
 }
 
 struct ObjectUniforms {
@@ -36,6 +32,9 @@ struct ObjectUniforms {
     line_ink: vec4<f32>,
     // xyz: world centre, w: world radius.
     centre: vec4<f32>,
+    // xyz: eq. 10's sum over the lights of d̂ s / |d|², d from the centre to the light, so
+    // that the sphere shading is one dot product with the normal.
+    light_sum: vec4<f32>,
     // The projected centre in output pixels (eq. 6, 7).
     centre_px: vec2<f32>,
     noise_tile_px: f32,

@@ -12,17 +12,11 @@ struct EdgeOut {
     @location(0) @interpolate(flat) id: u32,
 }
 
-// One instance per important edge; vertex 0 and 1 are its two end points.
+// Two vertices per important edge (a line list), both with the edge's id.
 @vertex
-fn vs_edge(
-    @builtin(vertex_index) end: u32,
-    @location(0) p0: vec3<f32>,
-    @location(1) p1: vec3<f32>,
-    @location(2) id: u32,
-) -> EdgeOut {
+fn vs_edge(@location(0) position: vec3<f32>, @location(1) id: u32) -> EdgeOut {
     var out: EdgeOut;
-    let p = select(p0, p1, end == 1u);
-    out.clip = object_data.reference_clip_from_object * vec4<f32>(p, 1.0);
+    out.clip = object_data.reference_clip_from_object * vec4<f32>(position, 1.0);
     out.id = id;
     return out;
 }

@@ -5,7 +5,11 @@ use crate::link::Polyline;
 use crate::scan::IdImage;
 use crate::style::Rgb;
 
-/// Milliseconds spent in each stage of one frame.
+/// Milliseconds of wall-clock time spent in each stage of one frame, as the CPU sees it.
+///
+/// The GPU colour pass is submitted before the reference image is read back and analysed, so it
+/// draws while the CPU works: `colour` is its recording and submission, and its drawing time is
+/// paid where the frame next waits for the GPU (in `strokes`).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Timings {
     pub important_edges: f64,

@@ -322,6 +322,18 @@ impl RenderContext {
             .map_err(|e| Error::Device(format!("waiting for the GPU: {e}")))
     }
 
+    /// Blocks until `submission` is done (and its map callbacks have run); later submissions
+    /// may still be running.
+    pub(crate) fn wait_for(&self, submission: wgpu::SubmissionIndex) -> Result<()> {
+        self.device
+            .poll(wgpu::PollType::Wait {
+                submission_index: Some(submission),
+                timeout: None,
+            })
+            .map(|_| ())
+            .map_err(|e| Error::Device(format!("waiting for the GPU: {e}")))
+    }
+
     /// Writes `bytes` to the start of `buffer`, first replacing it with a larger one (a power
     /// of two, at least 1 KiB, with `usage` and copies in) when they do not fit.
     pub(crate) fn upload(

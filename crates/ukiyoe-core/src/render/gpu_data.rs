@@ -5,8 +5,6 @@
 
 use bytemuck::{Pod, Zeroable};
 
-use crate::scene::MAX_LIGHTS;
-
 /// Per-frame values, bind group 0.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
@@ -15,11 +13,8 @@ pub(crate) struct FrameUniforms {
     pub reference_size: [f32; 2],
     pub background: [f32; 4],
     pub eye: [f32; 4],
-    pub light_count: u32,
     pub paper: u32,
-    pub _pad: [u32; 2],
-    /// xyz: world position, w: strength.
-    pub lights: [[f32; 4]; MAX_LIGHTS],
+    pub _pad: [u32; 3],
 }
 
 /// Per-object values, bind group 1 at a dynamic offset.
@@ -35,6 +30,8 @@ pub(crate) struct ObjectUniforms {
     pub line_ink: [f32; 4],
     /// xyz: world centre, w: world radius.
     pub centre: [f32; 4],
+    /// xyz: Σ d̂ s / |d|² over the lights (eq. 10), d from the centre to the light.
+    pub light_sum: [f32; 4],
     pub centre_px: [f32; 2],
     pub noise_tile_px: f32,
     pub pattern_tile_px: f32,
@@ -45,12 +42,12 @@ pub(crate) struct ObjectUniforms {
     pub _pad: [u32; 2],
 }
 
-/// One important edge for the reference pass: its end points in object space and its global id.
+/// One end of an important edge for the reference pass: its position in object space and the
+/// edge's global id.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
-pub(crate) struct EdgeInstance {
-    pub p0: [f32; 3],
-    pub p1: [f32; 3],
+pub(crate) struct EdgeVertex {
+    pub position: [f32; 3],
     pub id: u32,
 }
 

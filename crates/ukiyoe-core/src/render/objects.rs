@@ -21,26 +21,30 @@ fn rgba(c: Rgb) -> [f32; 4] {
 }
 
 /// The frame's uniforms.
-pub(crate) fn frame_uniforms(
-    scene: &Scene,
-    camera: &Camera,
-    options: &RenderOptions,
-) -> FrameUniforms {
+pub(crate) fn frame_uniforms(camera: &Camera, options: &RenderOptions) -> FrameUniforms {
     let (rw, rh) = options.reference_size();
-    let mut lights = [[0.0; 4]; MAX_LIGHTS];
-    for (slot, light) in lights.iter_mut().zip(&scene.lights) {
-        *slot = light.position.extend(light.strength).to_array();
-    }
     FrameUniforms {
         output_size: [options.width as f32, options.height as f32],
         reference_size: [rw as f32, rh as f32],
         background: rgba(options.background),
         eye: camera.eye.extend(1.0).to_array(),
-        light_count: scene.lights.len().min(MAX_LIGHTS) as u32,
         paper: options.paper as u32,
-        _pad: [0; 2],
-        lights,
+        _pad: [0; 3],
     }
+}
+
+/// Eq. 10's light term without the normal: Σ d̂ s / |d|² over the first [`MAX_LIGHTS`] lights,
+/// d from `centre` to the light. The sum is linear in the normal, so the shader needs one dot
+/// product a fragment instead of a loop over the lights.
+pub(crate) fn light_sum(lights: &[Light], centre: Vec3) -> Vec3 {
+    lights
+        .iter()
+        .take(MAX_LIGHTS)
+        .fold(Vec3::ZERO, |sum, light| {
+            let d = light.position - centre;
+            let d2 = d.length_squared().max(1e-12);
+            sum + d / d2.sqrt() * (light.strength / d2)
+        })
 }
 
 /// Visible objects nearest first (by their centre's distance along the view), so the depth
@@ -190,6 +194,9 @@ pub(crate) fn object_uniforms(
             .world_centre()
             .extend(object.world_radius())
             .to_array(),
+        light_sum: light_sum(lights, object.world_centre())
+            .extend(0.0)
+            .to_array(),
         centre_px: sphere.centre_px.to_array(),
         noise_tile_px: (style.noise.scale * NOISE_TILE_RADII * sphere.radius_px).max(1.0),
         pattern_tile_px: (PATTERN_TILE_RADII * sphere.radius_px).max(1.0),
@@ -274,6 +281,29 @@ mod tests {
         o.transform = Mat4::from_translation(Vec3::new(0.0, 0.0, -10.0));
         let far = screen_sphere(&o, &camera(), GRID);
         assert!((far.radius_px * 2.0 - near.radius_px).abs() < near.radius_px * 0.05);
+    }
+
+    #[test]
+    fn light_sum_adds_each_light_towards_it_by_inverse_square() {
+        let lights = [
+            Light {
+                position: Vec3::new(2.0, 0.0, 0.0),
+                strength: 8.0,
+            },
+            Light {
+                position: Vec3::new(0.0, 0.0, -4.0),
+                strength: 32.0,
+            },
+        ];
+        let sum = light_sum(&lights, Vec3::ZERO);
+        assert!((sum - Vec3::new(2.0, 0.0, -2.0)).length() < 1e-5, "{sum}");
+        assert_eq!(light_sum(&[], Vec3::ONE), Vec3::ZERO);
+        let many = vec![lights[0]; MAX_LIGHTS + 3];
+        let capped = light_sum(&many, Vec3::ZERO);
+        assert!(
+            (capped.x - 2.0 * MAX_LIGHTS as f32).abs() < 1e-4,
+            "{capped}"
+        );
     }
 
     #[test]

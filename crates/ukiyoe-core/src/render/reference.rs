@@ -7,7 +7,7 @@ use crate::scene::Scene;
 
 use super::bindings::{Bindings, Layouts};
 use super::context::RenderContext;
-use super::gpu_data::EdgeInstance;
+use super::gpu_data::EdgeVertex;
 use super::meshes::{MeshCache, POSITION_LAYOUT};
 use super::pipelines::{
     begin_pass, build_pipeline, target, target_texture, triangles, Cull, PipelineParts,
@@ -21,10 +21,12 @@ pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth3
 /// Every culling a mesh can ask for; one depth pipeline each.
 const CULLS: [Cull; 3] = [None, Some(wgpu::Face::Back), Some(wgpu::Face::Front)];
 
+/// Two vertices an edge in a line list rather than one instance an edge: CPU drivers run
+/// their vertex pipeline once per instance (1.6 ms a frame for the trumpet's edges).
 const EDGE_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
-    array_stride: size_of::<EdgeInstance>() as u64,
-    step_mode: wgpu::VertexStepMode::Instance,
-    attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Uint32],
+    array_stride: size_of::<EdgeVertex>() as u64,
+    step_mode: wgpu::VertexStepMode::Vertex,
+    attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Uint32],
 };
 
 /// The id and depth targets at the reference size.
@@ -35,11 +37,11 @@ struct Targets {
     depth_view: wgpu::TextureView,
 }
 
-/// A range of edge instances drawn with one object's uniforms.
+/// A range of edge vertices drawn with one object's uniforms.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 struct EdgeRange {
     object: usize,
-    instances: (u32, u32),
+    vertices: (u32, u32),
 }
 
 #[derive(Debug)]
@@ -49,8 +51,8 @@ pub(crate) struct ReferencePass {
     edge_pipeline: wgpu::RenderPipeline,
     targets: Option<Targets>,
     edges: Option<wgpu::Buffer>,
-    /// Instance records and per-object ranges of the current frame.
-    records: Vec<EdgeInstance>,
+    /// Edge vertices and per-object ranges of the current frame.
+    records: Vec<EdgeVertex>,
     ranges: Vec<EdgeRange>,
     readback: Readback,
 }
@@ -184,8 +186,8 @@ impl ReferencePass {
         self.targets.as_ref().map(|t| &t.depth_view)
     }
 
-    /// Fills the per-frame instance records: one per important edge of each object in `edges`,
-    /// end points in object space, id = id_offset + local edge + 1.
+    /// Fills the per-frame edge vertices: two per important edge of each object in `edges`,
+    /// in object space, with id = id_offset + local edge + 1.
     pub fn prepare(&mut self, context: &RenderContext, scene: &Scene, edges: &[ObjectEdges]) {
         self.records.clear();
         self.ranges.clear();
@@ -203,17 +205,17 @@ impl ReferencePass {
                 let Some(edge) = graph.get(local as usize) else {
                     continue;
                 };
-                self.records.push(EdgeInstance {
-                    p0: positions[edge.v[0] as usize].to_array(),
-                    p1: positions[edge.v[1] as usize].to_array(),
-                    id: e.id_offset + local + 1,
-                });
+                let id = e.id_offset + local + 1;
+                self.records.extend(edge.v.map(|v| EdgeVertex {
+                    position: positions[v as usize].to_array(),
+                    id,
+                }));
             }
             let end = self.records.len() as u32;
             if end > start {
                 self.ranges.push(EdgeRange {
                     object: e.object as usize,
-                    instances: (start, end),
+                    vertices: (start, end),
                 });
             }
         }
@@ -286,7 +288,7 @@ impl ReferencePass {
                         &bindings.object,
                         &[bindings.object_offset(range.object)],
                     );
-                    pass.draw(0..2, range.instances.0..range.instances.1);
+                    pass.draw(range.vertices.0..range.vertices.1, 0..1);
                 }
             }
         }

@@ -337,7 +337,7 @@ impl Renderer {
             }
         }
         self.bindings
-            .write_frame(queue, &frame_uniforms(scene, camera, &self.options));
+            .write_frame(queue, &frame_uniforms(camera, &self.options));
         let (output, reference) = (self.output_grid(), self.reference_grid());
         let objects: Vec<_> = scene
             .objects
@@ -350,14 +350,8 @@ impl Renderer {
         Ok(())
     }
 
-    /// The reference stage: draws and reads back the id image.
-    fn reference_stage(
-        &mut self,
-        scene: &Scene,
-        edges: &[ObjectEdges],
-        timings: &mut Timings,
-    ) -> Result<IdImage> {
-        let start = Instant::now();
+    /// Submits the reference pass and the copy of its id image, without waiting for them.
+    fn submit_reference(&mut self, scene: &Scene, edges: &[ObjectEdges]) -> wgpu::SubmissionIndex {
         self.reference.prepare(&self.context, scene, edges);
         let device = self.context.device();
         let mut encoder = device.create_command_encoder(&Default::default());
@@ -369,52 +363,73 @@ impl Renderer {
             &self.bindings,
             &self.options,
         );
-        let size = self.options.reference_size();
-        self.context.queue().submit([encoder.finish()]);
-        self.context.wait()?;
-        timings.reference = ms_since(start);
+        self.context.queue().submit([encoder.finish()])
+    }
 
+    /// Reads back the id image of a finished reference submission.
+    fn read_reference(&mut self, timings: &mut Timings) -> Result<IdImage> {
         let start = Instant::now();
+        let (width, height) = self.options.reference_size();
         let ids = self.reference.read_ids(&self.context)?;
-        let image = IdImage::new(size.0, size.1, ids)?;
+        let image = IdImage::new(width, height, ids)?;
         timings.reference_readback = ms_since(start);
         Ok(image)
     }
 
-    /// Important edges, uploads, the reference stage and the analysis.
-    fn line_art(
+    /// The whole print into `target`: important edges, uploads, the reference pass, then the
+    /// colour pass, recorded while the reference is drawn and submitted before its ids are
+    /// read back, so that the driver draws the colour blocks while the CPU reads the ids and
+    /// analyses them; the strokes last. Copies the result for readback when `readback` is set
+    /// (the offscreen target only).
+    #[allow(clippy::too_many_arguments)]
+    fn draw_print(
         &mut self,
         scene: &Scene,
         camera: &Camera,
+        target: &wgpu::TextureView,
+        format: wgpu::TextureFormat,
+        debug: DebugView,
+        readback: bool,
         timings: &mut Timings,
     ) -> Result<(IdImage, lines::LineArt)> {
         let start = Instant::now();
         let edges = lines::scene_important_edges(scene, camera)?;
         timings.important_edges = ms_since(start);
         self.upload_scene(scene, camera)?;
-        let ids = self.reference_stage(scene, &edges, timings)?;
+        self.ensure_output();
+        let start = Instant::now();
+        let reference = self.submit_reference(scene, &edges);
+        timings.reference = ms_since(start);
+        let start = Instant::now();
+        let colour = self.encode_colour(scene, target, format, debug)?;
+        timings.colour = ms_since(start);
+        let start = Instant::now();
+        // Only the reference: the CPU driver would wait for it before drawing the colour
+        // blocks anyway, and the stage timings stay apart.
+        self.context.wait_for(reference)?;
+        timings.reference += ms_since(start);
+        let start = Instant::now();
+        self.context.queue().submit([colour]);
+        timings.colour += ms_since(start);
+        let ids = self.read_reference(timings)?;
         let art = lines::analyse(scene, camera, &edges, &ids, self.output_grid(), timings)?;
+        self.draw_strokes(scene, &art.strips, target, format, debug, readback, timings)?;
         Ok((ids, art))
     }
 
-    /// Paper and colour blocks (or the debug view) into `target`, then the strokes over them;
-    /// copies the result for readback when `readback` is set (the offscreen target only).
-    #[allow(clippy::too_many_arguments)]
-    fn draw_print(
+    /// Records the paper and colour blocks (or the debug view) into `target`. The `colour`
+    /// timing is the recording and submission; the strokes stage waits for the drawing.
+    fn encode_colour(
         &mut self,
         scene: &Scene,
-        strips: &Strips,
         target: &wgpu::TextureView,
         format: wgpu::TextureFormat,
         debug: DebugView,
-        readback: bool,
-        timings: &mut Timings,
-    ) -> Result<()> {
-        self.ensure_output();
+    ) -> Result<wgpu::CommandBuffer> {
         let context = Arc::clone(&self.context);
         let device = context.device();
-        let (output_depth, output_colour) = match &self.output {
-            Some(o) => (o.depth_view.clone(), o.colour.clone()),
+        let output_depth = match &self.output {
+            Some(o) => o.depth_view.clone(),
             None => return Err(Error::Device("no output targets".into())),
         };
         let reference_depth = self
@@ -427,7 +442,6 @@ impl Renderer {
             None => (&output_depth, wgpu::LoadOp::Clear(1.0)),
         };
 
-        let start = Instant::now();
         let mut encoder = device.create_command_encoder(&Default::default());
         let ground = self.ground(format, target, debug);
         if ground == Ground::Sheet {
@@ -491,10 +505,28 @@ impl Renderer {
                 }
             }
         }
-        context.queue().submit([encoder.finish()]);
-        context.wait()?;
-        timings.colour = ms_since(start);
+        Ok(encoder.finish())
+    }
 
+    /// Draws the strokes over `target` and waits for them and the colour pass before them;
+    /// copies the result for readback when `readback` is set.
+    #[allow(clippy::too_many_arguments)]
+    fn draw_strokes(
+        &mut self,
+        scene: &Scene,
+        strips: &Strips,
+        target: &wgpu::TextureView,
+        format: wgpu::TextureFormat,
+        debug: DebugView,
+        readback: bool,
+        timings: &mut Timings,
+    ) -> Result<()> {
+        let context = Arc::clone(&self.context);
+        let device = context.device();
+        let output_colour = match &self.output {
+            Some(o) => o.colour.clone(),
+            None => return Err(Error::Device("no output targets".into())),
+        };
         let start = Instant::now();
         self.strokes.prepare(&context, scene, strips);
         let mut encoder = device.create_command_encoder(&Default::default());
@@ -529,15 +561,14 @@ impl Renderer {
         context.capture(|| {
             let total = Instant::now();
             let mut timings = Timings::default();
-            let (ids, art) = self.line_art(scene, camera, &mut timings)?;
             self.ensure_output();
             let target = match &self.output {
                 Some(o) => o.colour_view.clone(),
                 None => return Err(Error::Device("no output targets".into())),
             };
-            self.draw_print(
+            let (ids, art) = self.draw_print(
                 scene,
-                &art.strips,
+                camera,
                 &target,
                 OUTPUT_FORMAT,
                 DebugView::Print,
@@ -566,7 +597,9 @@ impl Renderer {
             let mut timings = Timings::default();
             let edges = lines::scene_important_edges(scene, camera)?;
             self.upload_scene(scene, camera)?;
-            self.reference_stage(scene, &edges, &mut timings)
+            let submission = self.submit_reference(scene, &edges);
+            self.context.wait_for(submission)?;
+            self.read_reference(&mut timings)
         })
     }
 
@@ -641,16 +674,8 @@ impl Renderer {
         context.capture(|| {
             let total = Instant::now();
             let mut timings = Timings::default();
-            let (_, art) = self.line_art(scene, camera, &mut timings)?;
-            self.draw_print(
-                scene,
-                &art.strips,
-                target,
-                format,
-                debug,
-                false,
-                &mut timings,
-            )?;
+            let (_, art) =
+                self.draw_print(scene, camera, target, format, debug, false, &mut timings)?;
             timings.total = ms_since(total);
             Ok((art.polylines, timings))
         })
