@@ -20,16 +20,33 @@ pub(crate) fn padded_bytes_per_row(width: u32, bytes_per_pixel: u32) -> u32 {
     (width * bytes_per_pixel).div_ceil(align) * align
 }
 
-/// Copies `out.len() / row_bytes` rows of `row_bytes` out of `data`, whose rows are
-/// `padded_row` bytes apart, dropping the padding. One copy when there is none.
-pub(crate) fn remove_padding(data: &[u8], row_bytes: usize, padded_row: usize, out: &mut [u8]) {
-    if row_bytes == padded_row {
-        out.copy_from_slice(&data[..out.len()]);
-        return;
+/// The first `rows` rows of `row_bytes` out of `data`, whose rows are `padded_row` bytes apart,
+/// dropping the padding. Appended to spare capacity: zero-filling first costs as much as the copy.
+pub(crate) fn remove_padding(
+    data: &[u8],
+    row_bytes: usize,
+    padded_row: usize,
+    rows: usize,
+) -> Vec<u8> {
+    let mut out = Vec::with_capacity(row_bytes * rows);
+    for row in data.chunks_exact(padded_row).take(rows) {
+        out.extend_from_slice(&row[..row_bytes]);
     }
-    for (row, tight) in data.chunks(padded_row).zip(out.chunks_exact_mut(row_bytes)) {
-        tight.copy_from_slice(&row[..row_bytes]);
+    out
+}
+
+/// As [`remove_padding`], decoding native-order 32-bit texels byte-wise (the mapped slice may
+/// be unaligned, so it is never cast).
+pub(crate) fn u32_rows(data: &[u8], row_bytes: usize, padded_row: usize, rows: usize) -> Vec<u32> {
+    let mut out = Vec::with_capacity(row_bytes / 4 * rows);
+    for row in data.chunks_exact(padded_row).take(rows) {
+        out.extend(
+            row[..row_bytes]
+                .chunks_exact(4)
+                .map(|b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]])),
+        );
     }
+    out
 }
 
 /// A reusable staging buffer for one texture at a time. The copy asks for the buffer to be
@@ -108,21 +125,12 @@ impl Readback {
 
     /// The copied RGBA8 pixels, tight rows top first (after the copy's submission).
     pub fn read_bytes(&mut self, context: &RenderContext) -> Result<Vec<u8>> {
-        self.read_with(context, |data, row, padded, height| {
-            let mut out = vec![0u8; row * height];
-            remove_padding(data, row, padded, &mut out);
-            out
-        })
+        self.read_with(context, remove_padding)
     }
 
     /// The copied 32-bit texels (R32Uint ids), native byte order like the GPU's, tight rows.
     pub fn read_u32s(&mut self, context: &RenderContext) -> Result<Vec<u32>> {
-        self.read_with(context, |data, row, padded, height| {
-            let mut out = vec![0u32; row * height / 4];
-            // Byte-wise copies into the u32 storage: the mapped slice itself may be unaligned.
-            remove_padding(data, row, padded, bytemuck::cast_slice_mut(&mut out[..]));
-            out
-        })
+        self.read_with(context, u32_rows)
     }
 
     /// Waits for the mapping (polling only if the caller has not already waited for the
@@ -178,11 +186,16 @@ mod tests {
         let padded: Vec<u8> = (0..2)
             .flat_map(|r| (0..8).map(move |i| r * 10 + i))
             .collect();
-        let mut tight = [0u8; 6];
-        remove_padding(&padded, 3, 8, &mut tight);
-        assert_eq!(tight, [0, 1, 2, 10, 11, 12]);
-        let mut whole = [0u8; 16];
-        remove_padding(&padded, 8, 8, &mut whole);
-        assert_eq!(whole[..], padded[..]);
+        assert_eq!(remove_padding(&padded, 3, 8, 2), [0, 1, 2, 10, 11, 12]);
+        assert_eq!(remove_padding(&padded, 8, 8, 2), padded);
+        assert_eq!(remove_padding(&padded, 3, 8, 1), [0, 1, 2]);
+        let word = |r: u8, i: u8| {
+            u32::from_ne_bytes([r * 10 + i, r * 10 + i + 1, r * 10 + i + 2, r * 10 + i + 3])
+        };
+        assert_eq!(u32_rows(&padded, 4, 8, 2), [word(0, 0), word(1, 0)]);
+        assert_eq!(
+            u32_rows(&padded, 8, 8, 2),
+            [word(0, 0), word(0, 4), word(1, 0), word(1, 4)]
+        );
     }
 }
