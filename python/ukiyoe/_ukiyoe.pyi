@@ -38,6 +38,8 @@ __version__: str
 
 _Vec3 = tuple[float, float, float]
 _RGB = tuple[float, float, float]
+_Options = tuple[int, int, float, bool, _RGB, int, float]
+"""(width, height, reference_scale, paper, background, depth_bias, depth_bias_slope)."""
 
 _CameraDesc = tuple[_Vec3, _Vec3, _Vec3, bool, float, float, float]
 """(eye, target, up, orthographic, fov_y_deg or height, near, far)."""
@@ -128,26 +130,8 @@ class Renderer:
     """A GPU renderer. Calls from several threads take turns; none holds the GIL while it
     renders."""
 
-    def __new__(
-        cls,
-        width: int,
-        height: int,
-        reference_scale: float,
-        paper: bool,
-        background: _RGB,
-        depth_bias: int,
-        depth_bias_slope: float,
-    ) -> Renderer: ...
-    def set_options(
-        self,
-        width: int,
-        height: int,
-        reference_scale: float,
-        paper: bool,
-        background: _RGB,
-        depth_bias: int,
-        depth_bias_slope: float,
-    ) -> None:
+    def __new__(cls, options: _Options) -> Renderer: ...
+    def set_options(self, options: _Options) -> None:
         """Changes the options, keeping the device and the uploaded meshes."""
     @property
     def adapter(self) -> tuple[str, str, str, str, str, int]:
@@ -172,15 +156,7 @@ class Renderer:
 def list_adapters() -> list[str]:
     """Every adapter this machine offers, best first, as "name (backend, device type)"."""
 
-def validate_render_options(
-    width: int,
-    height: int,
-    reference_scale: float,
-    paper: bool,
-    background: _RGB,
-    depth_bias: int,
-    depth_bias_slope: float,
-) -> None:
+def validate_render_options(options: _Options) -> None:
     """Checks renderer options (sizes, reference scale, colours) without opening a device."""
 
 def validate_colour_style(colour: _ColourDesc) -> None:
@@ -252,7 +228,7 @@ def analyse(
 def show(
     scene: _SceneDesc,
     camera: _CameraDesc | None,
-    options: tuple[int, int, float, bool, _RGB, int, float],
+    options: _Options,
     vsync: bool,
     frames: int | None,
     screenshot: str | None,

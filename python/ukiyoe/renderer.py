@@ -76,7 +76,7 @@ class Renderer:
         options = _options(
             width, height, reference_scale, paper, background, depth_bias, depth_bias_slope
         )
-        self._native = _ukiyoe.Renderer(*options)
+        self._native = _ukiyoe.Renderer(options)
         self._options = options
 
     @property
@@ -125,7 +125,7 @@ class Renderer:
         given = (width, height, reference_scale, paper, background, depth_bias, depth_bias_slope)
         merged = [old if new is None else new for old, new in zip(self._options, given)]
         options = _options(*merged)
-        self._native.set_options(*options)
+        self._native.set_options(options)
         self._options = options
 
     def _camera(self, scene: Scene, camera: Camera | None) -> Camera:
@@ -218,5 +218,5 @@ def _options(
         int(depth_bias),
         _number("depth_bias_slope", depth_bias_slope),
     )
-    _ukiyoe.validate_render_options(*options)
+    _ukiyoe.validate_render_options(options)
     return options

@@ -14,15 +14,13 @@ use crate::convert::{
 };
 use crate::error::{guard, BindResult};
 
-fn render_options(
-    width: u32,
-    height: u32,
-    reference_scale: f32,
-    paper: bool,
-    background: Rgb,
-    depth_bias: i32,
-    depth_bias_slope: f32,
-) -> RenderOptions {
+/// Renderer options: (width, height, reference_scale, paper, background, depth_bias,
+/// depth_bias_slope), as `ukiyoe.renderer` builds them.
+pub type OptionsDesc = (u32, u32, f32, bool, Rgb, i32, f32);
+
+/// The core options an [`OptionsDesc`] describes.
+pub fn render_options(desc: OptionsDesc) -> RenderOptions {
+    let (width, height, reference_scale, paper, background, depth_bias, depth_bias_slope) = desc;
     RenderOptions {
         width,
         height,
@@ -36,24 +34,8 @@ fn render_options(
 
 /// Checks renderer options (sizes, reference scale, colours) without opening a device.
 #[pyfunction]
-pub fn validate_render_options(
-    width: u32,
-    height: u32,
-    reference_scale: f32,
-    paper: bool,
-    background: Rgb,
-    depth_bias: i32,
-    depth_bias_slope: f32,
-) -> PyResult<()> {
-    let options = render_options(
-        width,
-        height,
-        reference_scale,
-        paper,
-        background,
-        depth_bias,
-        depth_bias_slope,
-    );
+pub fn validate_render_options(options: OptionsDesc) -> PyResult<()> {
+    let options = render_options(options);
     Ok(guard(|| options.validate())?)
 }
 
@@ -89,26 +71,8 @@ impl PyRenderer {
 #[pymethods]
 impl PyRenderer {
     #[new]
-    #[allow(clippy::too_many_arguments)]
-    fn new(
-        py: Python<'_>,
-        width: u32,
-        height: u32,
-        reference_scale: f32,
-        paper: bool,
-        background: Rgb,
-        depth_bias: i32,
-        depth_bias_slope: f32,
-    ) -> PyResult<Self> {
-        let options = render_options(
-            width,
-            height,
-            reference_scale,
-            paper,
-            background,
-            depth_bias,
-            depth_bias_slope,
-        );
+    fn new(py: Python<'_>, options: OptionsDesc) -> PyResult<Self> {
+        let options = render_options(options);
         let renderer = py.detach(|| guard(|| Renderer::new(options)))?;
         Ok(Self {
             inner: Mutex::new(renderer),
@@ -116,27 +80,8 @@ impl PyRenderer {
     }
 
     /// Changes the options, keeping the device and the uploaded meshes.
-    #[allow(clippy::too_many_arguments)]
-    fn set_options(
-        &self,
-        py: Python<'_>,
-        width: u32,
-        height: u32,
-        reference_scale: f32,
-        paper: bool,
-        background: Rgb,
-        depth_bias: i32,
-        depth_bias_slope: f32,
-    ) -> PyResult<()> {
-        let options = render_options(
-            width,
-            height,
-            reference_scale,
-            paper,
-            background,
-            depth_bias,
-            depth_bias_slope,
-        );
+    fn set_options(&self, py: Python<'_>, options: OptionsDesc) -> PyResult<()> {
+        let options = render_options(options);
         Ok(py.detach(|| self.with(|r| r.set_options(options)))?)
     }
 

@@ -3,16 +3,11 @@
 use std::path::PathBuf;
 
 use pyo3::prelude::*;
-use ukiyoe_core::frame::RenderOptions;
-use ukiyoe_core::style::Rgb;
 use ukiyoe_core::viewer::{self, ViewerConfig};
 
 use crate::convert::{CameraDesc, SceneDesc};
 use crate::error::guard;
-
-/// Renderer options: (width, height, reference_scale, paper, background, depth_bias,
-/// depth_bias_slope), as `ukiyoe.renderer` builds them.
-type OptionsDesc = (u32, u32, f32, bool, Rgb, i32, f32);
+use crate::renderer::{render_options, OptionsDesc};
 
 /// What the viewer measured: (frames presented, fps, median ms per stage as (stage, ms)).
 type ReportOut = (u32, f64, Vec<(&'static str, f64)>);
@@ -35,18 +30,9 @@ pub fn show(
 ) -> PyResult<ReportOut> {
     let scene = scene.into_core()?;
     let camera = camera.map(|c| guard(|| c.to_core())).transpose()?;
-    let (width, height, reference_scale, paper, background, depth_bias, depth_bias_slope) = options;
     let config = ViewerConfig {
         title,
-        options: RenderOptions {
-            width,
-            height,
-            reference_scale,
-            paper,
-            background,
-            depth_bias,
-            depth_bias_slope,
-        },
+        options: render_options(options),
         vsync,
         frames,
         screenshot,
