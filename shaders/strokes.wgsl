@@ -23,6 +23,7 @@ struct StrokeIn {
     @location(2) across: f32,
     @location(3) length_px: f32,
     @location(4) width_px: f32,
+    @location(5) arc_origin_px: f32,
 }
 
 struct StrokeOut {
@@ -31,6 +32,9 @@ struct StrokeOut {
     @location(1) across: f32,
     @location(2) length_px: f32,
     @location(3) width_px: f32,
+    // The brush coordinate: arc length from the stroke's carried origin, so the texture
+    // stays where it was on the model when the stroke grows or shrinks at its ends.
+    @location(4) brush_px: f32,
 }
 
 @vertex
@@ -41,6 +45,7 @@ fn vs_stroke(in: StrokeIn) -> StrokeOut {
     out.across = in.across;
     out.length_px = in.length_px;
     out.width_px = in.width_px;
+    out.brush_px = in.arc_origin_px + in.along_px;
     return out;
 }
 
@@ -54,7 +59,7 @@ fn fs_stroke(in: StrokeOut) -> @location(0) vec4<f32> {
 
     var coverage: f32;
     if INK_BRUSH {
-        let ink_tile = textureSample(brush_texture, repeat_sampler, vec2<f32>(in.along_px / (width_px * BRUSH_TILE_WIDTHS), across_v));
+        let ink_tile = textureSample(brush_texture, repeat_sampler, vec2<f32>(in.brush_px / (width_px * BRUSH_TILE_WIDTHS), across_v));
         // Tapered ends: the half-width grows from the tip over the taper.
         let taper_px = max(min(width_px * TAPER_WIDTHS, length_px * TAPER_FRACTION), 1e-3);
         let from_end = min(in.along_px, in.length_px - in.along_px);

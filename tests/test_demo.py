@@ -33,7 +33,10 @@ def test_demo_scene_is_valid() -> None:
 
 
 def test_demo_renders_deterministically(renderer: ue.Renderer) -> None:
+    # The same history (none) gives the same image and strokes, stroke ids included.
+    renderer.reset()
     a = renderer.render_frame(demo.demo_scene(), demo.demo_camera())
+    renderer.reset()
     b = renderer.render_frame(demo.demo_scene(), demo.demo_camera())
     assert a.image.tobytes() == b.image.tobytes() and a.strokes == b.strokes
     drawn = {a.strokes[i].object for i in range(len(a.strokes))}

@@ -18,7 +18,9 @@ def _two_cubes() -> ue.Scene:
 
 
 @pytest.fixture(scope="module")
-def rendered(renderer: ue.Renderer) -> tuple[ue.Scene, ue.Camera, ue.Frame]:
+def rendered(gpu: ue.AdapterInfo) -> tuple[ue.Scene, ue.Camera, ue.Frame]:
+    # The stages keep no memory of earlier frames: they give a stateless renderer's strokes.
+    renderer = ue.Renderer(*SMALL, coherent=False)
     scene = _two_cubes()
     camera = ue.Camera.fit(scene, 35, 25, renderer.aspect)
     return scene, camera, renderer.render_frame(scene, camera, keep_ids=True)

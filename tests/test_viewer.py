@@ -502,6 +502,9 @@ def test_keys_and_mouse_drive_the_window(gpu: ue.AdapterInfo, xvfb: str, tmp_pat
             x.key(key, shift)
             x.wait_for_title(wanted, timeout_s=30.0)
 
+        # Strokes follow the frames before them; R resets the view and the strokes, so the
+        # first view is compared as R draws it.
+        x.key("r")
         before_ns = shot.stat().st_mtime_ns if shot.exists() else 0
         x.key("s")
         first = _wait_for_new_file(shot, before_ns)

@@ -21,6 +21,7 @@ __all__ = [
     "fit_camera",
     "project_points",
     "validate_camera",
+    "coherence",
     "_raise_for_test",
     "list_adapters",
     "validate_render_options",
@@ -81,7 +82,9 @@ visible)."""
 _SceneDesc = tuple[list[_ObjectDesc], list[tuple[_Vec3, float]]]
 """(objects, lights as (position, strength))."""
 
-_PolylineOut = tuple[int, npt.NDArray[np.float32], npt.NDArray[np.uint32]]
+_PolylineOut = tuple[
+    int, npt.NDArray[np.float32], npt.NDArray[np.uint32], int, float, npt.NDArray[np.float32]
+]
 """(object index, (k, 2) float32 points, (m,) uint32 global edge ids)."""
 
 _Timings = list[tuple[str, float]]
@@ -136,6 +139,13 @@ class Renderer:
     @property
     def adapter(self) -> tuple[str, str, str, str, str, int]:
         """(name, backend, driver, driver_info, device_type, max_texture_side)."""
+    @property
+    def coherent(self) -> bool:
+        """Whether each frame continues the strokes of the one before."""
+    @coherent.setter
+    def coherent(self, coherent: bool) -> None: ...
+    def reset(self) -> None:
+        """Forgets the remembered chains."""
     @property
     def reference_size(self) -> tuple[int, int]:
         """(width, height) of the reference id image."""
@@ -218,7 +228,7 @@ def link(scene: _SceneDesc, camera: _CameraDesc, ids: npt.NDArray[np.uint32]) ->
 def strips(
     scene: _SceneDesc, camera: _CameraDesc, ids: npt.NDArray[np.uint32], width: int, height: int
 ) -> tuple[npt.NDArray[np.uint32], npt.NDArray[np.uint32]]:
-    """The stroke ribbons: ((n, 8) uint32 vertex rows, (t, 3) uint32 triangles)."""
+    """The stroke ribbons: ((n, 9) uint32 vertex rows, (t, 3) uint32 triangles)."""
 
 def analyse(
     scene: _SceneDesc, camera: _CameraDesc, ids: npt.NDArray[np.uint32], width: int, height: int
@@ -242,3 +252,13 @@ def _raise_for_test(
     kind: Literal["bad_input", "no_adapter", "display", "device", "panic"],
 ) -> None:
     """Raises the exception a kind of core failure maps to (for the tests)."""
+
+def coherence(
+    frames: list[
+        list[tuple[npt.NDArray[np.float32], npt.NDArray[np.uint32], npt.NDArray[np.float32]]]
+    ],
+    end_tolerance_px: float,
+) -> tuple[int, float, float, float, float, int, int, float, float]:
+    """How much each frame's strokes change from the frame before, summed over ``frames``:
+    (frame pairs, links kept, same chain, ends moved per frame, ends moved share, persisting
+    strokes, reversed strokes, arc-length slide median and p95 in pixels)."""

@@ -6,7 +6,7 @@ import builtins
 import io
 import os
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
@@ -32,6 +32,12 @@ STAGES = (
 """Names of :attr:`Frame.timings`, in pipeline order."""
 
 
+def _no_arcs() -> np.ndarray:
+    arcs = np.zeros(0, dtype=np.float32)
+    arcs.flags.writeable = False
+    return arcs
+
+
 @dataclass(frozen=True, eq=False)
 class Stroke:
     """One drawn polyline.
@@ -40,6 +46,15 @@ class Stroke:
     ``edges`` are the ``(m,) uint32`` id-image ids of the mesh edges it covers, in order;
     ``object`` is the index of its object in the scene; ``width_px`` and ``ink`` come from
     that object's line style.
+
+    ``id`` stays the same from frame to frame while the stroke's chain persists (a coherent
+    :class:`Renderer` follows chains across frames; new chains get new ids). ``edge_arc_px``
+    ``(m,) float32`` is the brush coordinate, in pixels of arc length, where each edge's part
+    of the stroke begins, and ``arc_origin_px`` the coordinate at the first point: the brush
+    texture is laid along this coordinate, which a coherent renderer carries over from the
+    frame before so that the texture stays on the model. Strokes straight from
+    :func:`ukiyoe.stages.link` (reference pixels, before the chain memory) have ``id`` 0 and
+    no ``edge_arc_px``.
     """
 
     object: int
@@ -47,20 +62,26 @@ class Stroke:
     edges: np.ndarray
     width_px: float
     ink: RGB
+    id: int = 0
+    arc_origin_px: float = 0.0
+    edge_arc_px: np.ndarray = field(default_factory=_no_arcs)
 
     def __eq__(self, other: builtins.object) -> bool:
         if not isinstance(other, Stroke):
             return NotImplemented
         return (
             self.object == other.object
+            and self.id == other.id
             and self.width_px == other.width_px
             and self.ink == other.ink
+            and self.arc_origin_px == other.arc_origin_px
             and np.array_equal(self.points, other.points)
             and np.array_equal(self.edges, other.edges)
+            and np.array_equal(self.edge_arc_px, other.edge_arc_px)
         )
 
     def __hash__(self) -> int:
-        return hash((self.object, self.points.tobytes(), self.edges.tobytes()))
+        return hash((self.object, self.id, self.points.tobytes(), self.edges.tobytes()))
 
     @property
     def length_px(self) -> float:
@@ -135,7 +156,9 @@ class Frame:
     def to_svg(
         self, path: str | os.PathLike[str] | None = None, *, with_image: bool = False
     ) -> str:
-        """The strokes as SVG: one ``<path>`` per polyline, with its stroke width and ink.
+        """The strokes as SVG: one ``<path>`` per polyline, with its stroke width and ink and
+        ``id="stroke-N"`` from :attr:`Stroke.id`, so a stroke can be followed from frame to
+        frame.
 
         No segment is drawn twice (a repeated one starts a new subpath). With
         ``with_image`` the rendered image is embedded beneath the strokes. Writes the text
@@ -162,7 +185,8 @@ class Frame:
                 continue
             r, g, b = (round(c * 255) for c in stroke.ink)
             lines.append(
-                f'<path d={quoteattr(d)} fill="none" stroke="rgb({r},{g},{b})" '
+                f'<path id="stroke-{stroke.id}" d={quoteattr(d)} fill="none" '
+                f'stroke="rgb({r},{g},{b})" '
                 f'stroke-width="{stroke.width_px:g}" stroke-linecap="round" '
                 f'stroke-linejoin="round"/>'
             )

@@ -58,6 +58,13 @@ class Renderer:
     ``depth_bias_slope`` push meshes back in the reference pass so their own edges are not
     hidden by them.
 
+    ``coherent`` (on by default) makes each frame continue the strokes of the one before:
+    chains are seeded where they were and prefer their previous neighbours, keep their
+    :attr:`Stroke.id` and carry their brush coordinate, so tapers and brush texture hold
+    still in an animation. Off, every frame depends on scene and camera alone, as in the
+    paper. :meth:`reset` forgets the remembered strokes; a changed mesh or line style starts
+    that object afresh, and so does a change of size or reference scale.
+
     Raises ValueError for bad sizes or numbers and :class:`ukiyoe.NoAdapterError` when no
     GPU adapter (not even lavapipe) can be opened.
     """
@@ -72,12 +79,29 @@ class Renderer:
         background: ColourLike = PAPER_COLOUR,
         depth_bias: int = 8,
         depth_bias_slope: float = 1.5,
+        coherent: bool = True,
     ) -> None:
         options = _options(
             width, height, reference_scale, paper, background, depth_bias, depth_bias_slope
         )
+        coherent = _flag("coherent", coherent)
         self._native = _ukiyoe.Renderer(options)
+        self._native.coherent = coherent
         self._options = options
+
+    @property
+    def coherent(self) -> bool:
+        """Whether each frame continues the strokes of the one before."""
+        return bool(self._native.coherent)
+
+    @coherent.setter
+    def coherent(self, value: bool) -> None:
+        self._native.coherent = _flag("coherent", value)
+
+    def reset(self) -> None:
+        """Forgets the strokes of earlier frames: the next frame is drawn as a fresh renderer
+        would draw it."""
+        self._native.reset()
 
     @property
     def width(self) -> int:
@@ -182,15 +206,26 @@ def _scene(scene: Scene) -> Any:
 
 
 def strokes_from(
-    scene: Scene, polylines: list[tuple[int, np.ndarray, np.ndarray]]
+    scene: Scene, polylines: list[tuple[int, np.ndarray, np.ndarray, int, float, np.ndarray]]
 ) -> tuple[Stroke, ...]:
     """Native polylines as :class:`Stroke` s carrying their object's stroke width and ink."""
     strokes = []
-    for obj, points, edges in polylines:
+    for obj, points, edges, stroke_id, origin, arcs in polylines:
         lines = scene.objects[obj].lines
         # The style stored its ink as RGB when it was made.
         ink = cast(RGB, lines.ink)
-        strokes.append(Stroke(obj, _readonly(points), _readonly(edges), lines.stroke_width_px, ink))
+        strokes.append(
+            Stroke(
+                obj,
+                _readonly(points),
+                _readonly(edges),
+                lines.stroke_width_px,
+                ink,
+                int(stroke_id),
+                float(origin),
+                _readonly(arcs),
+            )
+        )
     return tuple(strokes)
 
 

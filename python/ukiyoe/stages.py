@@ -2,8 +2,10 @@
 
 They work on a reference id image, from :meth:`Renderer.reference_image` or from a frame
 rendered with ``keep_ids=True``, and run the same core code as the renderer, so
-``analyse(scene, camera, frame.ids, w, h)`` gives exactly ``frame.strokes``. Each stage
-recomputes the stages before it from the same inputs.
+``analyse(scene, camera, frame.ids, w, h)`` gives exactly the ``frame.strokes`` of a renderer
+with ``coherent=False``: the stages keep no memory of earlier frames (a coherent renderer also
+joins chains whose ends meet, so its strokes can be longer). Each stage recomputes the stages
+before it from the same inputs.
 """
 
 from __future__ import annotations
@@ -52,7 +54,8 @@ class RibbonMesh:
 
     ``positions`` ``(n, 2) float32``; ``along_px`` arc length from the polyline start;
     ``across`` -1 on the left of travel, +1 on the right; ``length_px`` the polyline's length;
-    ``width_px`` the stroke width; ``polyline`` and ``object`` ``(n,) uint32`` owners;
+    ``width_px`` the stroke width; ``arc_origin_px`` the brush coordinate where ``along_px``
+    is 0; ``polyline`` and ``object`` ``(n,) uint32`` owners;
     ``triangles`` ``(t, 3) uint32`` indices into the vertices.
     """
 
@@ -61,6 +64,7 @@ class RibbonMesh:
     across: np.ndarray
     length_px: np.ndarray
     width_px: np.ndarray
+    arc_origin_px: np.ndarray
     polyline: np.ndarray
     object: np.ndarray
     triangles: np.ndarray
@@ -118,15 +122,16 @@ def strips(scene: Scene, camera: Camera, ids: Any, width: int, height: int) -> R
     """The stroke ribbons of the linked polylines for a ``width`` x ``height`` output."""
     w, h = _size(width, height)
     vertices, triangles = _ukiyoe.strips(scene._native(), camera._native(), _ids(ids), w, h)
-    floats = np.ascontiguousarray(vertices[:, :6]).view(np.float32)
+    floats = np.ascontiguousarray(vertices[:, :7]).view(np.float32)
     return RibbonMesh(
         positions=_readonly(floats[:, :2].copy()),
         along_px=_readonly(floats[:, 2].copy()),
         across=_readonly(floats[:, 3].copy()),
         length_px=_readonly(floats[:, 4].copy()),
         width_px=_readonly(floats[:, 5].copy()),
-        polyline=_readonly(vertices[:, 6].copy()),
-        object=_readonly(vertices[:, 7].copy()),
+        arc_origin_px=_readonly(floats[:, 6].copy()),
+        polyline=_readonly(vertices[:, 7].copy()),
+        object=_readonly(vertices[:, 8].copy()),
         triangles=_readonly(triangles),
     )
 

@@ -3,118 +3,28 @@
 //! shared models at 720p made by a small CPU rasteriser. Models come from
 //! `../shared/models` beside the project; each one missing is skipped with a message.
 
+mod models;
 mod raster;
 
 use std::hint::black_box;
-use std::path::PathBuf;
-use std::sync::Arc;
-use std::time::Duration;
 
-use criterion::measurement::WallTime;
-use criterion::{
-    criterion_group, criterion_main, BenchmarkGroup, BenchmarkId, Criterion, Throughput,
-};
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 
-use ukiyoe_core::camera::{Camera, PixelGrid, Projection};
+use models::{configured, framed, grid, load};
 use ukiyoe_core::frame::Timings;
 use ukiyoe_core::important::important_edges;
 use ukiyoe_core::lines::{
     analyse, line_strips, link_traced, max_edge_id, scale_polylines, scene_important_edges,
     trace_visible,
 };
-use ukiyoe_core::mesh::Mesh;
 use ukiyoe_core::params::LineParams;
 use ukiyoe_core::scan::{scan, IdImage};
-use ukiyoe_core::scene::{Object, Scene};
 
 const RESOLUTIONS: [(&str, u32, u32); 3] = [
     ("576p", 1024, 576),
     ("720p", 1280, 720),
     ("1080p", 1920, 1080),
 ];
-
-fn models_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models")
-}
-
-/// All parts of a model merged into one mesh, or `None` (with a message) when unavailable.
-fn load(name: &str) -> Option<Arc<Mesh>> {
-    let path = models_dir().join(format!("{name}.obj"));
-    if !path.exists() {
-        eprintln!("skipping {name}: {} not found", path.display());
-        return None;
-    }
-    let options = tobj::LoadOptions {
-        triangulate: true,
-        single_index: false,
-        ..Default::default()
-    };
-    let (models, _) = match tobj::load_obj(&path, &options) {
-        Ok(loaded) => loaded,
-        Err(e) => {
-            eprintln!("skipping {name}: {e}");
-            return None;
-        }
-    };
-    let mut positions: Vec<[f32; 3]> = Vec::new();
-    let mut triangles: Vec<[u32; 3]> = Vec::new();
-    for model in models {
-        let base = positions.len() as u32;
-        positions.extend(
-            model
-                .mesh
-                .positions
-                .chunks_exact(3)
-                .map(|p| [p[0], p[1], p[2]]),
-        );
-        triangles.extend(
-            model
-                .mesh
-                .indices
-                .chunks_exact(3)
-                .map(|t| [base + t[0], base + t[1], base + t[2]]),
-        );
-    }
-    match Mesh::new(&positions, &triangles) {
-        Ok(mesh) => Some(Arc::new(mesh)),
-        Err(e) => {
-            eprintln!("skipping {name}: {e}");
-            None
-        }
-    }
-}
-
-/// One object with default lines, framed by `Camera::fit` from 30° azimuth, 20° up.
-fn framed(mesh: Arc<Mesh>, grid: PixelGrid) -> (Scene, Camera) {
-    let scene = Scene {
-        objects: vec![Object::new(mesh)],
-        lights: vec![],
-    };
-    let (centre, radius) = scene.bounding_sphere().expect("one visible object");
-    let camera = Camera::fit(
-        centre,
-        radius,
-        30.0,
-        20.0,
-        Projection::default(),
-        grid.aspect(),
-    )
-    .expect("a valid framing");
-    (scene, camera)
-}
-
-fn grid(width: u32, height: u32) -> PixelGrid {
-    PixelGrid { width, height }
-}
-
-fn configured<'c>(c: &'c mut Criterion, name: &str) -> BenchmarkGroup<'c, WallTime> {
-    let mut group = c.benchmark_group(name);
-    group
-        .sample_size(20)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2));
-    group
-}
 
 fn bench_scan(c: &mut Criterion) {
     let trumpet = load("trumpet");
@@ -184,7 +94,7 @@ fn bench_analysis(c: &mut Criterion) {
         let ids = raster::reference_image(&scene, &camera, &edges, output);
         let visible = scan(&ids, max_edge_id(&scene));
         let traced = trace_visible(&scene, &camera, &edges, &ids, &visible);
-        let polylines = link_traced(&scene, &edges, &traced, &visible);
+        let polylines = link_traced(&scene, &camera, &edges, &traced, &visible, ids.grid(), None);
         let strips = line_strips(&scene, &polylines, ids.grid(), output);
         eprintln!(
             "{name} 720p: {} important, {} visible edges, {} segments, {} polylines, {} strip vertices",
@@ -199,7 +109,17 @@ fn bench_analysis(c: &mut Criterion) {
             b.iter(|| trace_visible(&scene, &camera, &edges, black_box(&ids), &visible))
         });
         group.bench_function(BenchmarkId::new("link", name), |b| {
-            b.iter(|| link_traced(&scene, &edges, black_box(&traced), &visible))
+            b.iter(|| {
+                link_traced(
+                    &scene,
+                    &camera,
+                    &edges,
+                    black_box(&traced),
+                    &visible,
+                    ids.grid(),
+                    None,
+                )
+            })
         });
         group.bench_function(BenchmarkId::new("strips", name), |b| {
             b.iter(|| {
@@ -210,7 +130,8 @@ fn bench_analysis(c: &mut Criterion) {
         group.bench_function(BenchmarkId::new("trace_link_strips", name), |b| {
             b.iter(|| {
                 let traced = trace_visible(&scene, &camera, &edges, black_box(&ids), &visible);
-                let polylines = link_traced(&scene, &edges, &traced, &visible);
+                let polylines =
+                    link_traced(&scene, &camera, &edges, &traced, &visible, ids.grid(), None);
                 let strips = line_strips(&scene, &polylines, ids.grid(), output);
                 (strips, scale_polylines(&polylines, ids.grid(), output))
             })
@@ -224,6 +145,7 @@ fn bench_analysis(c: &mut Criterion) {
                     &edges,
                     black_box(&ids),
                     output,
+                    None,
                     &mut timings,
                 )
             })

@@ -1,14 +1,16 @@
 //! ukiyoe-core: ukiyo-e woodblock-print rendering of triangle meshes, after Brown &
 //! Arandjelović (2020). Modules follow the pipeline: mesh → important edges → reference →
-//! scan → trace → link → strips → passes.
+//! scan → trace → link → chain memory → strips → passes.
 
 pub mod camera;
+pub mod coherence;
 pub mod edges;
 pub mod error;
 pub mod frame;
 pub mod important;
 pub mod lines;
 pub mod link;
+pub mod memory;
 pub mod mesh;
 pub mod params;
 #[cfg(feature = "render")]

@@ -7,7 +7,8 @@ use crate::camera::{Camera, PixelGrid, Projector};
 use crate::error::{Error, Result};
 use crate::frame::Timings;
 use crate::important::{important_edges, ImportantEdges};
-use crate::link::{link, LinkObject, LinkParams, Polyline};
+use crate::link::{link, LinkObject, LinkParams, Polyline, VertexPixels};
+use crate::memory::ChainMemory;
 use crate::scan::{scan, IdImage, VisibleEdges};
 use crate::scene::Scene;
 use crate::strips::{build_strips, resolution_scale, StripParams, Strips};
@@ -26,7 +27,7 @@ pub struct ObjectEdges {
 /// What the analysis gives back.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct LineArt {
-    /// Polylines in output pixels.
+    /// The drawn polylines (those long enough for a ribbon), in output pixels.
     pub polylines: Vec<Polyline>,
     /// Their ribbons; `StripVertex::polyline` indexes `polylines`.
     pub strips: Strips,
@@ -84,7 +85,9 @@ fn objects_by_offset<'a>(scene: &Scene, edges: &'a [ObjectEdges]) -> Vec<&'a Obj
 }
 
 /// Traces every visible important edge once, in ascending id order, each with its own
-/// object's trace parameters, projected into the id image's grid.
+/// object's trace parameters, projected into the id image's grid; near each end the pixels of
+/// the important edges meeting it there keep it connected (see
+/// [`crate::trace::trace_joined_into`]).
 pub fn trace_visible(
     scene: &Scene,
     camera: &Camera,
@@ -104,6 +107,7 @@ pub fn trace_visible(
         })
         .collect();
     let mut traced = TracedEdges::new();
+    let mut end_ids: [Vec<u32>; 2] = [Vec::new(), Vec::new()];
     for &id in visible.ids() {
         let after = sorted.partition_point(|e| e.id_offset < id);
         let Some(k) = after.checked_sub(1) else {
@@ -121,29 +125,60 @@ pub fn trace_visible(
         let positions = object.mesh.positions();
         let [a, b] = edge.v.map(|v| positions[v as usize]);
         if let Some(projected) = projectors[k].project_edge(a, b) {
-            traced.trace(ids, id, &projected, TraceParams::from(&object.lines.params));
+            // The important edges meeting this one at each end.
+            for (ends, &v) in end_ids.iter_mut().zip(&edge.v) {
+                ends.clear();
+                ends.extend(
+                    object
+                        .mesh
+                        .edges()
+                        .vertex_edges(v)
+                        .iter()
+                        .filter(|&&x| x != local && object_edges.important.contains(x))
+                        .map(|&x| object_edges.id_offset + x + 1),
+                );
+            }
+            traced.trace_joined(
+                ids,
+                id,
+                &projected,
+                TraceParams::from(&object.lines.params),
+                [&end_ids[0], &end_ids[1]],
+            );
         }
     }
     traced
 }
 
-/// Links traced edges into polylines (reference pixels), each object with its own params.
+/// Links traced edges into polylines (pixels of `grid`, the id image's), each object with its
+/// own params, following edges shorter than a pixel by their projection. With `memory`, each
+/// object's chains of the previous frame seed and steer the linking (see [`link`]); without,
+/// it depends on scene and camera alone.
 pub fn link_traced(
     scene: &Scene,
+    camera: &Camera,
     edges: &[ObjectEdges],
     traced: &TracedEdges,
     visible: &VisibleEdges,
+    grid: PixelGrid,
+    memory: Option<&ChainMemory>,
 ) -> Vec<Polyline> {
     let objects: Vec<LinkObject> = edges
         .iter()
         .filter_map(|e| {
-            let object = scene.objects.get(e.object as usize)?;
+            let index = e.object as usize;
+            let object = scene.objects.get(index)?;
             Some(LinkObject {
                 object: e.object,
                 graph: object.mesh.edges(),
                 important: &e.important,
                 id_offset: e.id_offset,
                 params: LinkParams::from(&object.lines.params),
+                vertices: Some(VertexPixels {
+                    positions: object.mesh.positions(),
+                    projector: Projector::new(camera, object.transform, grid),
+                }),
+                previous: memory.map(|m| m.chains_for(index, object)),
             })
         })
         .collect();
@@ -162,7 +197,7 @@ pub fn scale_polylines(
         .map(|p| Polyline {
             object: p.object,
             points: p.points.iter().map(|&q| q * scale).collect(),
-            edges: p.edges.clone(),
+            ..p.clone()
         })
         .collect()
 }
@@ -183,19 +218,49 @@ pub fn line_strips(
     build_strips(polylines, reference, output, &params)
 }
 
+/// Drops the polylines that got no ribbon (too short to draw), renumbering the ribbons'
+/// polyline indices to match.
+fn keep_drawn(polylines: &mut Vec<Polyline>, strips: &mut Strips) {
+    let mut index = vec![None; polylines.len()];
+    for v in &strips.vertices {
+        if let Some(slot) = index.get_mut(v.polyline as usize) {
+            *slot = Some(0u32);
+        }
+    }
+    for (kept, slot) in index.iter_mut().flatten().enumerate() {
+        *slot = kept as u32;
+    }
+    for v in &mut strips.vertices {
+        if let Some(Some(i)) = index.get(v.polyline as usize) {
+            v.polyline = *i;
+        }
+    }
+    let mut k = 0;
+    polylines.retain(|_| {
+        k += 1;
+        index[k - 1].is_some()
+    });
+}
+
 fn ms_since(start: Instant) -> f64 {
     start.elapsed().as_secs_f64() * 1000.0
 }
 
 /// The whole analysis of a reference image `ids` rendered from `scene` and `camera` with the
 /// ids of `edges` (from [`scene_important_edges`]), for an output image of `output` pixels.
-/// Fills `timings.scan`, `trace`, `link` and `strips` in milliseconds.
+///
+/// With `memory` (the chains of the frame before), linking is seeded and steered by it,
+/// strokes keep their ids and brush coordinates, and the memory then holds this frame's
+/// chains; without, the result depends on scene and camera alone (stroke ids count from 1).
+/// Fills `timings.scan`, `trace`, `link` (with the chain memory) and `strips` in
+/// milliseconds.
 pub fn analyse(
     scene: &Scene,
     camera: &Camera,
     edges: &[ObjectEdges],
     ids: &IdImage,
     output: PixelGrid,
+    memory: Option<&mut ChainMemory>,
     timings: &mut Timings,
 ) -> Result<LineArt> {
     scene.validate()?;
@@ -242,12 +307,26 @@ pub fn analyse(
     timings.trace = ms_since(start);
 
     let start = Instant::now();
-    let reference_polylines = link_traced(scene, edges, &traced, &visible);
+    let coherent = memory.is_some();
+    let mut fresh = ChainMemory::default();
+    let memory = memory.unwrap_or(&mut fresh);
+    let reference_polylines = link_traced(
+        scene,
+        camera,
+        edges,
+        &traced,
+        &visible,
+        ids.grid(),
+        coherent.then_some(&*memory),
+    );
+    let mut polylines = scale_polylines(&reference_polylines, ids.grid(), output);
+    memory.carry(scene, edges, &mut polylines);
     timings.link = ms_since(start);
 
     let start = Instant::now();
-    let strips = line_strips(scene, &reference_polylines, ids.grid(), output);
-    let polylines = scale_polylines(&reference_polylines, ids.grid(), output);
+    // Already in output pixels.
+    let mut strips = line_strips(scene, &polylines, output, output);
+    keep_drawn(&mut polylines, &mut strips);
     timings.strips = ms_since(start);
 
     Ok(LineArt { polylines, strips })
@@ -363,7 +442,7 @@ mod tests {
         let edges = scene_important_edges(&scene, &camera).unwrap();
         let ids = reference(&scene, &camera, &edges, REFERENCE);
         let mut timings = Timings::default();
-        let art = analyse(&scene, &camera, &edges, &ids, OUTPUT, &mut timings).unwrap();
+        let art = analyse(&scene, &camera, &edges, &ids, OUTPUT, None, &mut timings).unwrap();
         assert_eq!(art.polylines.len(), 2, "{:?}", art.polylines);
         for (k, line) in art.polylines.iter().enumerate() {
             assert_eq!(line.object, k as u32);
@@ -404,7 +483,7 @@ mod tests {
         assert_eq!(visible.len(), 8);
         let traced = trace_visible(&scene, &camera, &edges, &ids, &visible);
         assert_eq!(traced.ids(), visible.ids());
-        let linked = link_traced(&scene, &edges, &traced, &visible);
+        let linked = link_traced(&scene, &camera, &edges, &traced, &visible, ids.grid(), None);
         let scaled = scale_polylines(&linked, ids.grid(), OUTPUT);
         let art = analyse(
             &scene,
@@ -412,10 +491,17 @@ mod tests {
             &edges,
             &ids,
             OUTPUT,
+            None,
             &mut Timings::default(),
         )
         .unwrap();
-        assert_eq!(scaled, art.polylines);
+        // Without memory, the chain memory stage only numbers the strokes and measures them.
+        assert_eq!(scaled.len(), art.polylines.len());
+        for (k, (a, b)) in scaled.iter().zip(&art.polylines).enumerate() {
+            assert_eq!((&a.points, &a.edges), (&b.points, &b.edges));
+            assert_eq!((b.id, b.arc_origin_px), (k as u64 + 1, 0.0));
+            assert_eq!(b.edge_arc_px.len(), b.edges.len());
+        }
         assert_eq!(line_strips(&scene, &linked, ids.grid(), OUTPUT), art.strips);
     }
 
@@ -434,6 +520,7 @@ mod tests {
             &edges,
             &ids,
             OUTPUT,
+            None,
             &mut Timings::default(),
         )
         .unwrap();
@@ -447,18 +534,18 @@ mod tests {
         let edges = scene_important_edges(&scene, &camera).unwrap();
         let ids = reference(&scene, &camera, &edges, REFERENCE);
         let mut t = Timings::default();
-        assert!(analyse(&scene, &camera, &edges[..1], &ids, OUTPUT, &mut t).is_err());
+        assert!(analyse(&scene, &camera, &edges[..1], &ids, OUTPUT, None, &mut t).is_err());
         let mut wrong = edges.clone();
         wrong[1].object = 9;
-        assert!(analyse(&scene, &camera, &wrong, &ids, OUTPUT, &mut t).is_err());
+        assert!(analyse(&scene, &camera, &wrong, &ids, OUTPUT, None, &mut t).is_err());
         let mut wrong = edges.clone();
         wrong[0].important.flags.push(1);
-        assert!(analyse(&scene, &camera, &wrong, &ids, OUTPUT, &mut t).is_err());
+        assert!(analyse(&scene, &camera, &wrong, &ids, OUTPUT, None, &mut t).is_err());
         let empty = PixelGrid {
             width: 0,
             height: 10,
         };
-        assert!(analyse(&scene, &camera, &edges, &ids, empty, &mut t).is_err());
+        assert!(analyse(&scene, &camera, &edges, &ids, empty, None, &mut t).is_err());
         // The stage functions skip what they cannot place instead of failing.
         let visible = scan(&ids, max_edge_id(&scene));
         let traced = trace_visible(&scene, &camera, &wrong[..1], &ids, &visible);

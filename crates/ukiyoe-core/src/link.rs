@@ -1,16 +1,20 @@
 //! Link (paper §2.1.3 and §2.1.5): joining traced segments of edges that share a mesh vertex
-//! into polylines, by a breadth-first search of each object's edge graph.
+//! into polylines, by a breadth-first search of each object's edge graph. With the chain
+//! memory of the previous frame (see [`crate::memory`]) chains are seeded where they were and
+//! prefer their previous neighbours, so they hold still from frame to frame.
 
-use glam::Vec2;
+use glam::{Vec2, Vec3};
 
+use crate::camera::Projector;
 use crate::edges::EdgeGraph;
 use crate::important::ImportantEdges;
+use crate::memory::ObjectChains;
 use crate::params::LineParams;
 use crate::scan::VisibleEdges;
 use crate::trace::{Segment, TracedEdge, TracedEdges};
 
 /// A linked stroke path.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct Polyline {
     /// Index of the object in the scene.
     pub object: u32,
@@ -18,6 +22,55 @@ pub struct Polyline {
     pub points: Vec<Vec2>,
     /// Global ids (as in the id image) of the edges it covers, in order.
     pub edges: Vec<u32>,
+    /// Per edge: the indices in `points` where its part of the path begins and ends.
+    pub edge_spans: Vec<[u32; 2]>,
+    /// Per edge: true where the path runs along it from its end 1 to its end 0.
+    pub edge_reversed: Vec<bool>,
+    /// The stroke's id, kept from frame to frame while its chain persists (0 until the chain
+    /// memory stage assigns it).
+    pub id: u64,
+    /// The brush coordinate (output pixels of arc length) at the first point: chosen so that
+    /// edges shared with the previous frame keep their place along the brush.
+    pub arc_origin_px: f32,
+    /// Per edge: the brush coordinate where its part begins (empty until assigned).
+    pub edge_arc_px: Vec<f32>,
+}
+
+impl Polyline {
+    /// `next` appended, its first point merged with this one's last where they coincide.
+    pub fn append(&mut self, next: Polyline) {
+        let joined = matches!(
+            (self.points.last(), next.points.first()),
+            (Some(a), Some(b)) if a.distance_squared(*b) <= SAME_POINT_PX * SAME_POINT_PX
+        );
+        let offset = self.points.len() as u32 - u32::from(joined);
+        let skip = usize::from(joined);
+        self.points.extend(next.points.into_iter().skip(skip));
+        self.edges.extend(next.edges);
+        self.edge_reversed.extend(next.edge_reversed);
+        self.edge_spans.extend(
+            next.edge_spans
+                .into_iter()
+                .map(|[a, b]| [a + offset, b + offset]),
+        );
+        self.edge_arc_px.clear();
+    }
+
+    /// The same path travelled the other way (brush coordinates are left to the chain memory).
+    pub fn reverse(&mut self) {
+        let last = self.points.len().saturating_sub(1) as u32;
+        self.points.reverse();
+        self.edges.reverse();
+        self.edge_reversed.reverse();
+        for r in &mut self.edge_reversed {
+            *r = !*r;
+        }
+        self.edge_spans.reverse();
+        for span in &mut self.edge_spans {
+            *span = [last - span[1], last - span[0]];
+        }
+        self.edge_arc_px.clear();
+    }
 }
 
 /// How far and how sharply the linker may turn.
@@ -54,6 +107,25 @@ pub fn max_skip_px(search_width_px: u32, max_misses: u32) -> f32 {
     search_width_px as f32 + max_misses as f32 + 1.0
 }
 
+/// Edges shorter than this on screen (reference pixels) are sub-pixel: the id image holds at
+/// most a pixel of them, so they carry no direction and cost no link depth.
+pub const SUB_PIXEL_PX: f32 = 1.0;
+
+/// An object's mesh vertices as the linker's pixels, for following edges shorter than a pixel
+/// by their projected geometry.
+#[derive(Debug, Clone, Copy)]
+pub struct VertexPixels<'a> {
+    pub positions: &'a [Vec3],
+    pub projector: Projector,
+}
+
+impl VertexPixels<'_> {
+    fn pixel(&self, vertex: u32) -> Option<Vec2> {
+        let p = *self.positions.get(vertex as usize)?;
+        Some(self.projector.project_point(p)?.truncate())
+    }
+}
+
 /// One object as the linker sees it.
 #[derive(Debug, Clone, Copy)]
 pub struct LinkObject<'a> {
@@ -65,12 +137,22 @@ pub struct LinkObject<'a> {
     /// Global id of local edge `e` is `id_offset + e + 1`.
     pub id_offset: u32,
     pub params: LinkParams,
+    /// Where the mesh's vertices project; `None` counts every edge as a step of the depth
+    /// and checks the angle of every edge, as the paper does.
+    pub vertices: Option<VertexPixels<'a>>,
+    /// The object's chains in the previous frame; `None` links as the paper does, from
+    /// scene and camera alone.
+    pub previous: Option<&'a ObjectChains>,
 }
 
 /// Links the traced segments of every visible edge into polylines (in reference pixels).
 ///
-/// - Polylines are started from unused visible ids in ascending order; every edge is linked
-///   at most once, and every traced segment lands in exactly one polyline.
+/// - With `previous` chains, each of them is first linked again, in order, from its first
+///   edge that is still linkable: from each edge, the link to its previous neighbour is made
+///   again while it is allowed (see `Linker::replayed`), and the edges of previous chains are
+///   left to their own chains by every search.
+/// - Then polylines are started from unused visible ids in ascending order; every edge is
+///   linked at most once, and every traced segment lands in exactly one polyline.
 /// - From a segment connected to an end vertex, the search walks the object's edge graph
 ///   breadth-first up to `depth`, through important, unused, unvisited edges (visible or
 ///   not, so edges lost at low resolution are stepped over). The first visible (traced, with
@@ -80,6 +162,9 @@ pub struct LinkObject<'a> {
 ///   end to the linked edge's near end is at most `max_skip_px`: short skipped edges were
 ///   lost at low resolution, long ones are hidden and must not be drawn across. A rejected
 ///   edge is not followed further either. Directly adjacent links have no gap.
+/// - With `vertices`, skipped edges shorter than [`SUB_PIXEL_PX`] cost no depth while they
+///   stay within `max_skip_px` of the polyline's end, and edges that short have no angle to
+///   check: a finely tessellated outline seen small stays one stroke.
 /// - Directions are compared in 2D, on the projected edges: strokes are drawn in the image,
 ///   so an edge that bends only in depth still reads as a straight stroke.
 /// - Of the linked edge's segments (Figure 5): one at the shared vertex extends the polyline
@@ -89,15 +174,34 @@ pub struct LinkObject<'a> {
 /// - A segment connected at both ends is extended both ways, so a long line or a closed loop
 ///   is one polyline.
 ///
-/// Links never cross objects: each search stays in one object's graph.
+/// With `previous` chains (even none), polylines whose ends meet are then joined wherever the
+/// rules above allow a link between their end edges, so the result does not depend on which
+/// of them was started first, and a still scene links again into the chains it gave.
+///
+/// Polylines come out in the order they were started, so the next frame seeds them in the
+/// same order. Links never cross objects: each search stays in one object's graph.
 pub fn link(
     objects: &[LinkObject<'_>],
     traced: &TracedEdges,
     visible: &VisibleEdges,
 ) -> Vec<Polyline> {
     let mut linker = Linker::new(objects, traced, visible);
+    for (index, object) in objects.iter().enumerate() {
+        let Some(previous) = object.previous else {
+            continue;
+        };
+        for chain in previous.chains() {
+            // Every edge not yet taken: a chain cut where a link no longer holds goes on.
+            for (&local, &reversed) in chain.edges.iter().zip(&chain.reversed) {
+                linker.start_local(index, local, Some(reversed));
+            }
+        }
+    }
     for &id in visible.ids() {
-        linker.start(id);
+        linker.start(id, None);
+    }
+    if objects.iter().any(|o| o.previous.is_some()) {
+        linker.join_ends();
     }
     linker.out
 }
@@ -107,22 +211,93 @@ const SAME_POINT_PX: f32 = 1e-4;
 /// Directions shorter than this (pixels) have no angle to check.
 const NO_DIRECTION_PX: f32 = 1e-6;
 
-/// A polyline being grown, points in travel order.
-#[derive(Default)]
+/// The traced part of one edge in a polyline, in travel order.
+#[derive(Debug, Clone, Copy)]
+struct Piece {
+    id: u32,
+    from: Vec2,
+    to: Vec2,
+    /// Travelling from the edge's end 1 to its end 0.
+    reversed: bool,
+    /// Whether `from` and `to` are connected to the edge's ends there.
+    touches: [bool; 2],
+}
+
+impl Piece {
+    /// A segment travelled away from edge end `near`.
+    fn of(id: u32, segment: &Segment, near: usize) -> Self {
+        Self {
+            id,
+            from: segment.p[near],
+            to: segment.p[1 - near],
+            reversed: near == 1,
+            touches: [segment.touches[near], segment.touches[1 - near]],
+        }
+    }
+}
+
+/// A polyline being grown.
+#[derive(Debug, Default)]
 struct Chain {
-    points: Vec<Vec2>,
-    edges: Vec<u32>,
+    pieces: Vec<Piece>,
 }
 
 impl Chain {
-    fn push(&mut self, p: Vec2) {
-        if self
-            .points
-            .last()
-            .is_none_or(|q| q.distance_squared(p) > SAME_POINT_PX * SAME_POINT_PX)
-        {
-            self.points.push(p);
+    fn of(piece: Piece) -> Self {
+        Self {
+            pieces: vec![piece],
         }
+    }
+
+    fn end(&self) -> Option<Vec2> {
+        self.pieces.last().map(|p| p.to)
+    }
+
+    fn reverse(&mut self) {
+        self.pieces.reverse();
+        for p in &mut self.pieces {
+            std::mem::swap(&mut p.from, &mut p.to);
+            p.reversed = !p.reversed;
+            p.touches.reverse();
+        }
+    }
+
+    /// Whether the first piece starts and the last piece ends at an edge end (so the polyline
+    /// may be joined there).
+    fn open_ends(&self) -> [bool; 2] {
+        [
+            self.pieces.first().is_some_and(|p| p.touches[0]),
+            self.pieces.last().is_some_and(|p| p.touches[1]),
+        ]
+    }
+
+    fn into_polyline(self, object: u32) -> Polyline {
+        let n = self.pieces.len();
+        let mut line = Polyline {
+            object,
+            points: Vec::with_capacity(n + 1),
+            edges: Vec::with_capacity(n),
+            edge_spans: Vec::with_capacity(n),
+            edge_reversed: Vec::with_capacity(n),
+            ..Polyline::default()
+        };
+        let push = |points: &mut Vec<Vec2>, p: Vec2| {
+            if points
+                .last()
+                .is_none_or(|q| q.distance_squared(p) > SAME_POINT_PX * SAME_POINT_PX)
+            {
+                points.push(p);
+            }
+        };
+        for piece in self.pieces {
+            push(&mut line.points, piece.from);
+            let start = line.points.len() as u32 - 1;
+            push(&mut line.points, piece.to);
+            line.edge_spans.push([start, line.points.len() as u32 - 1]);
+            line.edges.push(piece.id);
+            line.edge_reversed.push(piece.reversed);
+        }
+        line
     }
 }
 
@@ -133,8 +308,7 @@ struct Restart {
     edge: u32,
     vertex: u32,
     direction: Vec2,
-    points: [Vec2; 2],
-    id: u32,
+    piece: Piece,
 }
 
 struct Linker<'a> {
@@ -151,7 +325,13 @@ struct Linker<'a> {
     frontier: Vec<u32>,
     next: Vec<u32>,
     restarts: Vec<Restart>,
+    /// Polylines of their own found while following, finished after the one being grown.
+    pending: Vec<(usize, Chain)>,
     out: Vec<Polyline>,
+    /// Per polyline of `out`: its object's index in `objects`, and whether its head and tail
+    /// are at edge ends.
+    out_objects: Vec<usize>,
+    open: Vec<[bool; 2]>,
 }
 
 impl<'a> Linker<'a> {
@@ -175,7 +355,10 @@ impl<'a> Linker<'a> {
             frontier: Vec::new(),
             next: Vec::new(),
             restarts: Vec::new(),
+            pending: Vec::new(),
             out: Vec::new(),
+            out_objects: Vec::new(),
+            open: Vec::new(),
         }
     }
 
@@ -209,70 +392,100 @@ impl<'a> Linker<'a> {
         traced.get(id).filter(|t| !t.segments.is_empty())
     }
 
-    fn finish(&mut self, object: usize, chain: Chain) {
-        self.out.push(Polyline {
-            object: self.objects[object].object,
-            points: chain.points,
-            edges: chain.edges,
-        });
+    /// `d` as a direction to compare: none for an edge too short on screen to have one.
+    fn direction(&self, object: usize, d: Vec2) -> Vec2 {
+        let shortest = if self.objects[object].vertices.is_some() {
+            SUB_PIXEL_PX
+        } else {
+            NO_DIRECTION_PX
+        };
+        if d.length() < shortest {
+            Vec2::ZERO
+        } else {
+            d
+        }
     }
 
-    /// Starts polylines from the segments of visible edge `id`, if it is still unused.
-    fn start(&mut self, id: u32) {
+    fn finish(&mut self, object: usize, chain: Chain) {
+        self.open.push(chain.open_ends());
+        self.out_objects.push(object);
+        self.out
+            .push(chain.into_polyline(self.objects[object].object));
+    }
+
+    fn finish_pending(&mut self) {
+        for (object, chain) in std::mem::take(&mut self.pending) {
+            self.finish(object, chain);
+        }
+    }
+
+    /// [`Linker::start`] for local edge `local` of object `object`.
+    fn start_local(&mut self, object: usize, local: u32, reversed: Option<bool>) -> bool {
+        match self.objects[object].id_offset.checked_add(local + 1) {
+            Some(id) => self.start(id, reversed),
+            None => false,
+        }
+    }
+
+    /// Starts polylines from the segments of visible edge `id`, if it is still unused; with
+    /// `reversed` (a seed from the previous frame), one connected at both ends follows the
+    /// way the edge was run first. (The chain memory turns polylines round to run as before.)
+    /// Returns whether anything was started.
+    fn start(&mut self, id: u32, reversed: Option<bool>) -> bool {
         let Some((object, local)) = self.object_of(id) else {
-            return;
+            return false;
         };
         let Some(traced) = self.linkable(id) else {
-            return;
+            return false;
         };
         if !self.objects[object].important.contains(local) {
-            return;
+            return false;
         }
         self.set_used(id);
         let [v0, v1] = self.objects[object].graph.edges()[local as usize].v;
-        let direction = traced.edge.p[1] - traced.edge.p[0];
+        let direction = self.direction(object, traced.edge.p[1] - traced.edge.p[0]);
         for seg in traced.segments {
-            let Segment { p: [a, b], touches } = *seg;
-            let mut chain = Chain {
-                points: vec![a, b],
-                edges: vec![id],
-            };
-            match touches {
+            let seg = &self.settle(object, local, &traced, seg);
+            let mut chain = Chain::of(Piece::of(id, seg, 0));
+            match seg.touches {
                 [true, true] => {
-                    self.follow(object, local, v1, direction, &mut chain);
+                    // The remembered way first, so it takes back its old continuation.
+                    let (ahead, behind, along) = if reversed == Some(true) {
+                        chain.reverse();
+                        (v0, v1, -direction)
+                    } else {
+                        (v1, v0, direction)
+                    };
+                    self.follow(object, local, ahead, along, &mut chain);
                     let mut back = Chain::default();
-                    self.follow(object, local, v0, -direction, &mut back);
-                    if !back.edges.is_empty() {
-                        back.points.reverse();
-                        back.edges.reverse();
-                        for p in chain.points {
-                            back.push(p);
-                        }
-                        back.edges.extend(chain.edges);
+                    self.follow(object, local, behind, -along, &mut back);
+                    if !back.pieces.is_empty() {
+                        back.reverse();
+                        back.pieces.append(&mut chain.pieces);
                         chain = back;
                     }
                 }
                 [false, true] => self.follow(object, local, v1, direction, &mut chain),
                 [true, false] => {
-                    chain.points.reverse();
+                    chain.reverse();
                     self.follow(object, local, v0, -direction, &mut chain);
                 }
                 [false, false] => {}
             }
             self.finish(object, chain);
         }
+        self.finish_pending();
         let mut i = 0;
         while i < self.restarts.len() {
             let r = self.restarts[i];
-            let mut chain = Chain {
-                points: r.points.to_vec(),
-                edges: vec![r.id],
-            };
+            let mut chain = Chain::of(r.piece);
             self.follow(r.object, r.edge, r.vertex, r.direction, &mut chain);
             self.finish(r.object, chain);
+            self.finish_pending();
             i += 1;
         }
         self.restarts.clear();
+        true
     }
 
     /// Grows `chain`, which ends at `vertex` of local `edge` travelling along `direction`,
@@ -286,7 +499,10 @@ impl<'a> Linker<'a> {
         chain: &mut Chain,
     ) {
         let o = self.objects[object];
-        while let Some((local, near)) = self.search(object, edge, vertex, direction, chain) {
+        while let Some((local, near)) = self
+            .replayed(object, edge, vertex, chain)
+            .or_else(|| self.search(object, edge, vertex, direction, chain))
+        {
             let id = o.id_offset + local + 1;
             let Some(traced) = self.linkable(id) else {
                 return;
@@ -295,34 +511,27 @@ impl<'a> Linker<'a> {
             let ends = o.graph.edges()[local as usize].v;
             let (n, f) = if ends[0] == near { (0, 1) } else { (1, 0) };
             let along = traced.edge.p[f] - traced.edge.p[n];
+            let heading = self.direction(object, along);
             let mut goes_on = false;
             let count = traced.segments.len();
             for k in 0..count {
                 // Segments in travel order, from the near end outwards.
                 let seg = &traced.segments[if n == 0 { k } else { count - 1 - k }];
-                let (a, b) = (seg.p[n], seg.p[f]);
+                let seg = &self.settle(object, local, &traced, seg);
+                let piece = Piece::of(id, seg, n);
                 if seg.touches[n] {
-                    chain.push(a);
-                    chain.push(b);
-                    chain.edges.push(id);
+                    chain.pieces.push(piece);
                     goes_on = seg.touches[f];
                 } else if seg.touches[f] {
                     self.restarts.push(Restart {
                         object,
                         edge: local,
                         vertex: ends[f],
-                        direction: along,
-                        points: [a, b],
-                        id,
+                        direction: heading,
+                        piece,
                     });
                 } else {
-                    self.finish(
-                        object,
-                        Chain {
-                            points: vec![a, b],
-                            edges: vec![id],
-                        },
-                    );
+                    self.pending.push((object, Chain::of(piece)));
                 }
             }
             if !goes_on {
@@ -330,10 +539,69 @@ impl<'a> Linker<'a> {
             }
             edge = local;
             vertex = ends[f];
-            if along.length() > NO_DIRECTION_PX {
-                direction = along;
+            if heading != Vec2::ZERO {
+                direction = heading;
             }
         }
+    }
+
+    /// `seg` of local edge `edge`, connected to each end where the edge's previous chain went
+    /// on from that end and the segment stops short of it by at most `max_skip_px` (then it
+    /// runs to the exact end). A stroke that was joined there holds together while the
+    /// traced pixels near the vertex come and go; the paper's rule decides everywhere else.
+    fn settle(&self, object: usize, edge: u32, traced: &TracedEdge<'_>, seg: &Segment) -> Segment {
+        let o = self.objects[object];
+        let Some(previous) = o.previous else {
+            return *seg;
+        };
+        let ends = o.graph.edges()[edge as usize].v;
+        let mut settled = *seg;
+        for i in 0..2 {
+            if !seg.touches[i]
+                && traced.edge.exact[i]
+                && seg.p[i].distance(traced.edge.p[i]) <= o.params.max_skip_px
+                && previous.neighbour_at(edge, ends, ends[i]).is_some()
+            {
+                settled.touches[i] = true;
+                settled.p[i] = traced.edge.p[i];
+            }
+        }
+        settled
+    }
+
+    /// The link the previous frame made from local `edge` at its end `vertex`, if it is still
+    /// allowed: its next edge is linkable, its end the chain met is within `max_skip_px` of
+    /// the chain's end when the link stepped over edges, and the two edges' own directions turn by less than the
+    /// maximum angle (edges shorter than a pixel have no direction). Both edges' own
+    /// directions, not the direction carried along the chain, so a chain replays alike in
+    /// either direction and a still scene gives back the chains it gave.
+    fn replayed(&self, object: usize, edge: u32, vertex: u32, chain: &Chain) -> Option<(u32, u32)> {
+        let o = self.objects[object];
+        let previous = o.previous?;
+        let edges = o.graph.edges();
+        let (next, n) = previous.neighbour_at(edge, edges.get(edge as usize)?.v, vertex)?;
+        if !o.important.contains(next) {
+            return None;
+        }
+        let t = self.linkable(o.id_offset.checked_add(next + 1)?)?;
+        let this = self.traced.get(o.id_offset + edge + 1)?.edge;
+        let end = chain.end()?;
+        let v = edges.get(next as usize)?.v;
+        if v[n] != vertex && end.distance(t.edge.p[n]) > o.params.max_skip_px {
+            return None;
+        }
+        let at = usize::from(edges[edge as usize].v[1] == vertex);
+        let arriving = self.direction(object, this.p[at] - this.p[1 - at]);
+        let leaving = self.direction(object, t.edge.p[1 - n] - t.edge.p[n]);
+        turn_below(arriving, leaving, o.params.max_angle_rad.cos()).then_some((next, v[n]))
+    }
+
+    /// Whether local edge `x` belongs to a chain of the previous frame (which takes it back
+    /// itself, so no other chain may).
+    fn reserved(&self, object: usize, x: u32) -> bool {
+        self.objects[object]
+            .previous
+            .is_some_and(|p| p.remembers(x))
     }
 
     /// Breadth-first search from `vertex` (reached along local `edge`, travelling along
@@ -360,8 +628,9 @@ impl<'a> Linker<'a> {
         let stamp = self.stamp;
         self.visited[edge as usize] = stamp;
         let cos_max = o.params.max_angle_rad.cos();
-        let end = chain.points.last().copied();
+        let end = chain.end();
         let max_skip_sq = o.params.max_skip_px * o.params.max_skip_px;
+        let near_end = |p: Vec2| end.is_some_and(|e| e.distance_squared(p) <= max_skip_sq);
         let mut frontier = std::mem::take(&mut self.frontier);
         let mut next = std::mem::take(&mut self.next);
         frontier.clear();
@@ -369,7 +638,11 @@ impl<'a> Linker<'a> {
         let mut found = None;
         'depth: for _ in 0..o.params.depth {
             next.clear();
-            for &u in &frontier {
+            // Sub-pixel edges add their far vertex to this level, so the list can grow.
+            let mut k = 0;
+            while k < frontier.len() {
+                let u = frontier[k];
+                k += 1;
                 for &x in o.graph.vertex_edges(u) {
                     if self.visited[x as usize] == stamp || !o.important.contains(x) {
                         continue;
@@ -385,16 +658,25 @@ impl<'a> Linker<'a> {
                     let far = if ends[0] == u { ends[1] } else { ends[0] };
                     if let Some(t) = self.linkable(id) {
                         let (n, f) = if ends[0] == u { (0, 1) } else { (1, 0) };
-                        let short_gap = u == vertex
-                            || end.is_some_and(|p| p.distance_squared(t.edge.p[n]) <= max_skip_sq);
-                        if short_gap && turn_below(direction, t.edge.p[f] - t.edge.p[n], cos_max) {
+                        let short_gap = u == vertex || near_end(t.edge.p[n]);
+                        let turn = self.direction(object, t.edge.p[f] - t.edge.p[n]);
+                        if short_gap
+                            && turn_below(direction, turn, cos_max)
+                            && !self.reserved(object, x)
+                        {
                             found = Some((x, u));
                             break 'depth;
                         }
-                        // Too sharp a turn or too long a skip: this branch goes no deeper.
+                        // Too sharp a turn, too long a skip or another chain's: no deeper.
                         continue;
                     }
-                    next.push(far);
+                    let sub_pixel = o.vertices.and_then(|v| Some((v.pixel(u)?, v.pixel(far)?)));
+                    match sub_pixel {
+                        Some((a, b)) if a.distance(b) < SUB_PIXEL_PX && near_end(b) => {
+                            frontier.push(far)
+                        }
+                        _ => next.push(far),
+                    }
                 }
             }
             if next.is_empty() {
@@ -405,6 +687,182 @@ impl<'a> Linker<'a> {
         self.frontier = frontier;
         self.next = next;
         found
+    }
+}
+
+/// A polyline's first (head) or last (tail) end.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum End {
+    Head = 0,
+    Tail = 1,
+}
+
+impl End {
+    fn other(self) -> Self {
+        match self {
+            End::Head => End::Tail,
+            End::Tail => End::Head,
+        }
+    }
+}
+
+impl Linker<'_> {
+    /// The vertex at `end` of polyline `i`, with the direction pointing out of it there (along
+    /// its end edge) and the end point.
+    fn end_of(&self, i: usize, end: End) -> Option<(u32, Vec2, Vec2)> {
+        let p = &self.out[i];
+        let o = self.objects[self.out_objects[i]];
+        let k = match end {
+            End::Head => 0,
+            End::Tail => p.edges.len().checked_sub(1)?,
+        };
+        let id = *p.edges.get(k)?;
+        let local = id.checked_sub(o.id_offset + 1)?;
+        let v = o.graph.edges().get(local as usize)?.v;
+        let edge = self.traced.get(id)?.edge;
+        // Travel runs from edge end `a` to end `b`.
+        let (a, b) = if p.edge_reversed[k] { (1, 0) } else { (0, 1) };
+        Some(match end {
+            End::Head => (v[a], edge.p[a] - edge.p[b], *p.points.first()?),
+            End::Tail => (v[b], edge.p[b] - edge.p[a], *p.points.last()?),
+        })
+    }
+
+    /// Joins polylines whose open ends can be linked under the linker's rules (see [`link`]):
+    /// in output order, each polyline's tail and then its head takes the first end met by a
+    /// breadth-first search from its end vertex (through important edges in no polyline, as
+    /// the linker steps over lost edges), and again from the joined polyline's new end.
+    fn join_ends(&mut self) {
+        let mut alive = vec![true; self.out.len()];
+        let mut ends_at: std::collections::HashMap<(usize, u32), Vec<(usize, End)>> =
+            std::collections::HashMap::new();
+        for i in 0..self.out.len() {
+            for end in [End::Head, End::Tail] {
+                if self.open[i][end as usize] {
+                    if let Some((v, _, _)) = self.end_of(i, end) {
+                        ends_at
+                            .entry((self.out_objects[i], v))
+                            .or_default()
+                            .push((i, end));
+                    }
+                }
+            }
+        }
+        for i in 0..self.out.len() {
+            for end in [End::Tail, End::Head] {
+                while alive[i] && self.open[i][end as usize] {
+                    let Some((j, other)) = self.partner(i, end, &alive, &ends_at) else {
+                        break;
+                    };
+                    let mut joined = std::mem::take(&mut self.out[j]);
+                    alive[j] = false;
+                    // Orient the partner to run on from `end`.
+                    if (end == End::Tail) == (other == End::Tail) {
+                        joined.reverse();
+                    }
+                    let far = self.open[j][other.other() as usize];
+                    let mine = std::mem::take(&mut self.out[i]);
+                    self.out[i] = match end {
+                        End::Tail => {
+                            let mut p = mine;
+                            p.append(joined);
+                            p
+                        }
+                        End::Head => {
+                            joined.append(mine);
+                            joined
+                        }
+                    };
+                    self.open[i][end as usize] = far;
+                    if let Some((v, _, _)) = self.end_of(i, end) {
+                        ends_at
+                            .entry((self.out_objects[i], v))
+                            .or_default()
+                            .push((i, end));
+                    }
+                }
+            }
+        }
+        let mut k = 0;
+        self.out.retain(|_| {
+            k += 1;
+            alive[k - 1]
+        });
+    }
+
+    /// The first open end of another live polyline that `end` of polyline `i` may link to.
+    fn partner(
+        &mut self,
+        i: usize,
+        end: End,
+        alive: &[bool],
+        ends_at: &std::collections::HashMap<(usize, u32), Vec<(usize, End)>>,
+    ) -> Option<(usize, End)> {
+        let object = self.out_objects[i];
+        let o = self.objects[object];
+        let (vertex, out_dir, point) = self.end_of(i, end)?;
+        let out_dir = self.direction(object, out_dir);
+        let cos_max = o.params.max_angle_rad.cos();
+        let max_skip_sq = o.params.max_skip_px * o.params.max_skip_px;
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.visited.fill(0);
+            self.stamp = 1;
+        }
+        let stamp = self.stamp;
+        let mut frontier = vec![vertex];
+        for _ in 0..o.params.depth.max(1) {
+            let mut next = Vec::new();
+            let mut k = 0;
+            while k < frontier.len() {
+                let u = frontier[k];
+                k += 1;
+                for &(j, other) in ends_at.get(&(object, u)).into_iter().flatten() {
+                    if j == i || !alive[j] || !self.open[j][other as usize] {
+                        continue;
+                    }
+                    let Some((w, d, q)) = self.end_of(j, other) else {
+                        continue;
+                    };
+                    let gap_ok = u == vertex || point.distance_squared(q) <= max_skip_sq;
+                    // Into the partner: against its outward direction.
+                    if w == u && gap_ok && turn_below(out_dir, -self.direction(object, d), cos_max)
+                    {
+                        return Some((j, other));
+                    }
+                }
+                for &x in o.graph.vertex_edges(u) {
+                    if self.visited[x as usize] == stamp || !o.important.contains(x) {
+                        continue;
+                    }
+                    self.visited[x as usize] = stamp;
+                    let Some(id) = o.id_offset.checked_add(x + 1) else {
+                        continue;
+                    };
+                    // Drawn edges end the search; lost ones are stepped over.
+                    if self.is_used(id) || self.linkable(id).is_some() {
+                        continue;
+                    }
+                    let ends = o.graph.edges()[x as usize].v;
+                    let far = if ends[0] == u { ends[1] } else { ends[0] };
+                    let sub_pixel = o.vertices.and_then(|v| Some((v.pixel(u)?, v.pixel(far)?)));
+                    match sub_pixel {
+                        Some((a, b))
+                            if a.distance(b) < SUB_PIXEL_PX
+                                && point.distance_squared(b) <= max_skip_sq =>
+                        {
+                            frontier.push(far)
+                        }
+                        _ => next.push(far),
+                    }
+                }
+            }
+            if next.is_empty() {
+                break;
+            }
+            frontier = next;
+        }
+        None
     }
 }
 
@@ -532,6 +990,8 @@ mod tests {
                     important,
                     id_offset: self.offset(i),
                     params,
+                    vertices: None,
+                    previous: None,
                 })
                 .collect();
             let polylines = link(&objects, &traced, &visible);
@@ -554,6 +1014,14 @@ mod tests {
             }
             polylines
         }
+    }
+
+    /// Object, points and edges of each polyline.
+    fn paths(lines: &[Polyline]) -> Vec<(u32, Vec<Vec2>, Vec<u32>)> {
+        lines
+            .iter()
+            .map(|p| (p.object, p.points.clone(), p.edges.clone()))
+            .collect()
     }
 
     fn local(mesh: &Mesh, a: u32, b: u32) -> u32 {
@@ -619,23 +1087,12 @@ mod tests {
         let lines = s.link(params(1, 30.0));
         let (e0, e1, e2) = (s.global(0, 0, 1), s.global(0, 1, 2), s.global(0, 2, 3));
         assert_eq!(
-            lines,
+            paths(&lines),
             vec![
-                Polyline {
-                    object: 0,
-                    points: vec![pt(15.5, 4.5), pt(19.5, 4.5)],
-                    edges: vec![e1]
-                },
-                Polyline {
-                    object: 0,
-                    points: vec![A[0], A[1]],
-                    edges: vec![e0]
-                },
-                Polyline {
-                    object: 0,
-                    points: vec![A[2], A[3]],
-                    edges: vec![e2]
-                },
+                // In the order started; the middle piece, found from e0, after e0's own.
+                (0, vec![A[0], A[1]], vec![e0]),
+                (0, vec![pt(15.5, 4.5), pt(19.5, 4.5)], vec![e1]),
+                (0, vec![A[2], A[3]], vec![e2]),
             ]
         );
     }
@@ -647,18 +1104,10 @@ mod tests {
         let lines = s.link(params(1, 30.0));
         let (e0, e1, e2) = (s.global(0, 0, 1), s.global(0, 1, 2), s.global(0, 2, 3));
         assert_eq!(
-            lines,
+            paths(&lines),
             vec![
-                Polyline {
-                    object: 0,
-                    points: vec![A[0], A[1], pt(15.5, 4.5)],
-                    edges: vec![e0, e1]
-                },
-                Polyline {
-                    object: 0,
-                    points: vec![pt(19.5, 4.5), A[2], A[3]],
-                    edges: vec![e1, e2]
-                },
+                (0, vec![A[0], A[1], pt(15.5, 4.5)], vec![e0, e1]),
+                (0, vec![pt(19.5, 4.5), A[2], A[3]], vec![e1, e2]),
             ]
         );
     }
@@ -671,23 +1120,11 @@ mod tests {
         let lines = s.link(params(1, 30.0));
         let (e0, e1, e2) = (s.global(0, 0, 1), s.global(0, 1, 2), s.global(0, 2, 3));
         assert_eq!(
-            lines,
+            paths(&lines),
             vec![
-                Polyline {
-                    object: 0,
-                    points: vec![pt(18.5, 4.5), pt(19.5, 4.5)],
-                    edges: vec![e1]
-                },
-                Polyline {
-                    object: 0,
-                    points: vec![A[0], A[1], pt(14.5, 4.5)],
-                    edges: vec![e0, e1]
-                },
-                Polyline {
-                    object: 0,
-                    points: vec![A[2], A[3]],
-                    edges: vec![e2]
-                },
+                (0, vec![A[0], A[1], pt(14.5, 4.5)], vec![e0, e1]),
+                (0, vec![pt(18.5, 4.5), pt(19.5, 4.5)], vec![e1]),
+                (0, vec![A[2], A[3]], vec![e2]),
             ]
         );
     }
@@ -762,12 +1199,12 @@ mod tests {
         assert_eq!(s.link(params(1, 30.0)).len(), 2);
         let lines = s.link(params(2, 30.0));
         assert_eq!(
-            lines,
-            vec![Polyline {
-                object: 0,
-                points: vec![A[0], A[1], pt(14.5, 4.5), pt(24.5, 4.5)],
-                edges: vec![e0, e2]
-            }]
+            paths(&lines),
+            vec![(
+                0,
+                vec![A[0], A[1], pt(14.5, 4.5), pt(24.5, 4.5)],
+                vec![e0, e2]
+            )]
         );
     }
 
@@ -782,18 +1219,10 @@ mod tests {
         let (e0, e2) = (s.global(0, 0, 1), s.global(0, 2, 3));
         let lines = s.link(params(3, 30.0));
         assert_eq!(
-            lines,
+            paths(&lines),
             vec![
-                Polyline {
-                    object: 0,
-                    points: vec![A[0], A[1]],
-                    edges: vec![e0]
-                },
-                Polyline {
-                    object: 0,
-                    points: vec![A[2], A[3]],
-                    edges: vec![e2]
-                },
+                (0, vec![A[0], A[1]], vec![e0]),
+                (0, vec![A[2], A[3]], vec![e2]),
             ]
         );
         // Just over the bound is too far; at it, the link is made.

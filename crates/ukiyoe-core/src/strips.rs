@@ -21,6 +21,8 @@ pub struct StripVertex {
     pub length_px: f32,
     /// The stroke width in output pixels.
     pub width_px: f32,
+    /// The brush coordinate at `along_px` = 0 (the polyline's `arc_origin_px`).
+    pub arc_origin_px: f32,
     /// Index of the polyline in the slice given to [`build_strips`].
     pub polyline: u32,
     /// Index of the object in the scene.
@@ -76,7 +78,8 @@ const SAME_POINT_PX: f32 = 1e-3;
 /// perpendicular to v[i+1] − v[i−1] (the single segment at the ends), half the width on each
 /// side, and corner ribs are lengthened by f = |r| / (r · n), with n the mean of the two
 /// adjacent segment normals (exactly the mitre when the two segments are equally long),
-/// capped by the scale limit.
+/// capped by the scale limit. The brush runs along the arc length from the polyline's
+/// `arc_origin_px`.
 pub fn build_strips(
     polylines: &[Polyline],
     reference: PixelGrid,
@@ -85,39 +88,22 @@ pub fn build_strips(
 ) -> Strips {
     let scale = resolution_scale(reference, output);
     let mut strips = Strips::default();
-    let mut points: Vec<Vec2> = Vec::new();
-    let mut along: Vec<f32> = Vec::new();
+    let mut path = StrokePath::default();
     for (index, polyline) in polylines.iter().enumerate() {
         let Some(p) = params.get(polyline.object as usize) else {
             continue;
         };
-        points.clear();
-        for &q in &polyline.points {
-            let q = q * scale;
-            if q.is_finite()
-                && points
-                    .last()
-                    .is_none_or(|l| l.distance_squared(q) > SAME_POINT_PX * SAME_POINT_PX)
-            {
-                points.push(q);
-            }
-        }
         let width = if p.width_px.is_finite() {
             p.width_px.max(0.0)
         } else {
             0.0
         };
-        merge_short_segments(&mut points, width);
+        path.build(polyline.points.iter().map(|&q| q * scale), width);
+        let (points, along) = (&path.points, &path.along);
         if points.len() < 2 {
             continue;
         }
-        along.clear();
-        let mut total = 0.0f32;
-        along.push(0.0);
-        for w in points.windows(2) {
-            total += w[0].distance(w[1]);
-            along.push(total);
-        }
+        let total = along[along.len() - 1];
         if !(total.is_finite() && total >= p.min_length_px) {
             continue;
         }
@@ -129,9 +115,14 @@ pub fn build_strips(
         let Ok(base) = u32::try_from(strips.vertices.len()) else {
             break;
         };
+        let arc_origin_px = if polyline.arc_origin_px.is_finite() {
+            polyline.arc_origin_px
+        } else {
+            0.0
+        };
         let n = points.len();
         for i in 0..n {
-            let (rib, f) = rib(&points, i, limit);
+            let (rib, f) = rib(points, i, limit);
             let offset = rib * (0.5 * width * f);
             for (position, across) in [(points[i] + offset, -1.0), (points[i] - offset, 1.0)] {
                 strips.vertices.push(StripVertex {
@@ -140,6 +131,7 @@ pub fn build_strips(
                     across,
                     length_px: total,
                     width_px: width,
+                    arc_origin_px,
                     polyline: index as u32,
                     object: polyline.object,
                 });
@@ -158,35 +150,125 @@ pub fn build_strips(
     strips
 }
 
-/// Drops inner vertices closer than `min_segment_px` to the previous kept vertex, and inner
-/// vertices before the last point closer than that to it, keeping both end points exactly.
+/// The arc length (output pixels) at every point of `points` (output pixels) along the path
+/// the stroke pass draws for a stroke `width_px` wide: points merged away by
+/// [`merge_short_segments`] take the arc length of the kept point before them plus their
+/// distance from it, so every point has the coordinate the brush has there.
+pub fn arc_lengths(points: &[Vec2], width_px: f32) -> Vec<f32> {
+    let mut path = StrokePath::default();
+    path.build(points.iter().copied(), width_px);
+    path.input_arc
+}
+
+/// A polyline as the stroke pass draws it.
+#[derive(Debug, Default)]
+struct StrokePath {
+    points: Vec<Vec2>,
+    /// Arc length at each of `points`.
+    along: Vec<f32>,
+    /// Arc length at each input point.
+    input_arc: Vec<f32>,
+    /// Per input point: the index in the deduplicated points it fell on.
+    dedup_of: Vec<usize>,
+    /// Per deduplicated point: whether it is kept after merging.
+    kept: Vec<bool>,
+}
+
+impl StrokePath {
+    /// Finite, distinct points of `input`, short segments merged (`min_segment_px`, see
+    /// [`merge_short_segments`]), with their arc lengths.
+    fn build(&mut self, input: impl Iterator<Item = Vec2>, min_segment_px: f32) {
+        self.points.clear();
+        self.dedup_of.clear();
+        for q in input {
+            if q.is_finite()
+                && self
+                    .points
+                    .last()
+                    .is_none_or(|l| l.distance_squared(q) > SAME_POINT_PX * SAME_POINT_PX)
+            {
+                self.points.push(q);
+            }
+            self.dedup_of.push(self.points.len().saturating_sub(1));
+        }
+        merge_short_segments(&self.points, min_segment_px, &mut self.kept);
+        let all = std::mem::take(&mut self.points);
+        self.along.clear();
+        self.input_arc.clear();
+        // Arc length at every deduplicated point, merged ones placed after their kept point.
+        let mut dedup_arc = Vec::with_capacity(all.len());
+        let mut total = 0.0f32;
+        let mut last_kept: Option<usize> = None;
+        for (i, &q) in all.iter().enumerate() {
+            if self.kept[i] {
+                if let Some(k) = last_kept {
+                    total += all[k].distance(q);
+                }
+                last_kept = Some(i);
+                self.points.push(q);
+                self.along.push(total);
+                dedup_arc.push(total);
+            } else {
+                let from = last_kept.map_or(0.0, |k| all[k].distance(q));
+                dedup_arc.push(total + from);
+            }
+        }
+        // A merged point lies before the next kept one along the path.
+        let mut next_kept = total;
+        for i in (0..all.len()).rev() {
+            if self.kept[i] {
+                next_kept = dedup_arc[i];
+            } else {
+                dedup_arc[i] = dedup_arc[i].min(next_kept);
+            }
+        }
+        let first = dedup_arc.first().copied().unwrap_or(0.0);
+        self.input_arc.extend(
+            self.dedup_of
+                .iter()
+                .map(|&d| dedup_arc.get(d).copied().unwrap_or(first)),
+        );
+    }
+}
+
+/// Marks in `kept` the points of `points` that stay: inner vertices closer than
+/// `min_segment_px` to the previous kept vertex go, and so do inner vertices before the last
+/// point closer than that to it; both end points always stay.
 ///
 /// A segment shorter than the stroke is wide has no direction the ribbon can show, only
 /// jitter (a pixel centre beside the true line, a short join across a lost edge): its ribs
 /// turn with it and, lengthened by the mitre at a sharp turn, fold over their neighbours into
 /// a small wedge, most visibly at a stroke's end, where the end rib takes the tiny segment's
 /// direction alone. Merging it moves the path by less than one stroke width.
-fn merge_short_segments(points: &mut Vec<Vec2>, min_segment_px: f32) {
+fn merge_short_segments(points: &[Vec2], min_segment_px: f32, kept: &mut Vec<bool>) {
     let n = points.len();
+    kept.clear();
+    kept.resize(n, true);
     // A NaN or non-positive width merges nothing.
     if n <= 2 || min_segment_px.is_nan() || min_segment_px <= 0.0 {
         return;
     }
     let min_sq = min_segment_px * min_segment_px;
     let last = points[n - 1];
-    let mut kept = 1;
+    let mut previous = 0;
     for i in 1..n - 1 {
-        if points[i].distance_squared(points[kept - 1]) >= min_sq {
-            points[kept] = points[i];
-            kept += 1;
+        if points[i].distance_squared(points[previous]) >= min_sq {
+            previous = i;
+        } else {
+            kept[i] = false;
         }
     }
     // The end stays; kept inner vertices too close to it go, so the last segment is long too.
-    while kept > 1 && points[kept - 1].distance_squared(last) < min_sq {
-        kept -= 1;
+    let mut i = n - 2;
+    while i > 0 {
+        if kept[i] {
+            if points[i].distance_squared(last) >= min_sq {
+                break;
+            }
+            kept[i] = false;
+        }
+        i -= 1;
     }
-    points[kept] = last;
-    points.truncate(kept + 1);
 }
 
 /// The unit rib direction at vertex `i` (pointing left of travel) and its mitre scale.
@@ -226,7 +308,7 @@ mod tests {
         Polyline {
             object,
             points: points.iter().map(|&(x, y)| Vec2::new(x, y)).collect(),
-            edges: vec![],
+            ..Polyline::default()
         }
     }
 
@@ -247,7 +329,7 @@ mod tests {
 
     #[test]
     fn vertex_layout_is_tight_and_pod() {
-        assert_eq!(std::mem::size_of::<StripVertex>(), 32);
+        assert_eq!(std::mem::size_of::<StripVertex>(), 36);
         let strips = build_strips(
             &[polyline(0, &[(0., 0.), (10., 0.)])],
             GRID,
@@ -255,7 +337,7 @@ mod tests {
             &[params(2., 0., 3.)],
         );
         let bytes: &[u8] = bytemuck::cast_slice(&strips.vertices);
-        assert_eq!(bytes.len(), 4 * 32);
+        assert_eq!(bytes.len(), 4 * 36);
     }
 
     #[test]

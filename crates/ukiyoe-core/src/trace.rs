@@ -44,6 +44,18 @@ pub fn trace(image: &IdImage, id: u32, edge: &ProjectedEdge, params: TraceParams
 }
 
 /// [`trace`], appending to `out` so callers can reuse one buffer for many edges.
+pub fn trace_into(
+    image: &IdImage,
+    id: u32,
+    edge: &ProjectedEdge,
+    params: TraceParams,
+    out: &mut Vec<Segment>,
+) {
+    trace_joined_into(image, id, edge, params, [&[], &[]], out);
+}
+
+/// [`trace_into`], where near each exact end the pixels of `end_ids[i]` (the edges meeting
+/// this one at end `i`) count as the edge's own for keeping a segment connected.
 ///
 /// Rules (paper §2.1.4), with n = `max_misses`:
 /// - the walk goes from the pixel of `p[0]` to the pixel of `p[1]`; at each step the pixel
@@ -55,13 +67,20 @@ pub fn trace(image: &IdImage, id: u32, edge: &ProjectedEdge, params: TraceParams
 /// - segments covering a single pixel are dropped, unless they reach both ends (the whole
 ///   line, up to the allowed misses), which gives `p[0]`→`p[1]`, as does a one-pixel line.
 ///
+/// Where edges meet, the id image holds only one of them, so the last pixels of the others
+/// are lost under it and their segments miss the shared vertex by a pixel or two, now and
+/// then: strokes there would break and join from frame to frame. So near an exact end (within
+/// the search width plus n plus one steps), a pixel of one of `end_ids[i]` is no miss: it
+/// extends a segment and bridges to the end, but does not start one or move its traced end.
+///
 /// Other ends are the centres of the pixels on the Bresenham line, not of the neighbour the
 /// search found, so segments stay on the edge's own line.
-pub fn trace_into(
+pub fn trace_joined_into(
     image: &IdImage,
     id: u32,
     edge: &ProjectedEdge,
     params: TraceParams,
+    end_ids: [&[u32]; 2],
     out: &mut Vec<Segment>,
 ) {
     let Some(edge) = clip_to_image(edge, image) else {
@@ -87,14 +106,35 @@ pub fn trace_into(
     }
 
     let (major, minor) = if x_major { (dx, dy) } else { (dy, dx) };
+    let near_end = params
+        .search_width_px
+        .saturating_add(allowed)
+        .saturating_add(1);
+    let joined = |x: i32, y: i32, step: u32| {
+        let ends = [
+            edge.exact[0] && step <= near_end,
+            edge.exact[1] && (major as u32).saturating_sub(step) <= near_end,
+        ];
+        (0..2).any(|i| {
+            ends[i]
+                && end_ids[i]
+                    .iter()
+                    .any(|&other| probe(image, other, x, y, width, x_major))
+        })
+    };
     let mut err = 2 * minor - major;
     let (mut x, mut y) = (x0, y0);
     // The open segment: its first and last hit as (step, x, y), and misses since the last.
     let mut first: Option<(u32, i32, i32)> = None;
     let mut last = (0u32, x0, y0);
     let mut misses = 0u32;
-    let emit = |first: (u32, i32, i32), last: (u32, i32, i32), at_end: bool, out: &mut Vec<_>| {
-        let at_start = first.0 <= allowed;
+    // Misses before the first hit of the walk; u32::MAX once a segment has closed.
+    let mut lead = 0u32;
+    let emit = |first: (u32, i32, i32),
+                last: (u32, i32, i32),
+                at_start: bool,
+                at_end: bool,
+                out: &mut Vec<_>| {
         if first.0 == last.0 && !(at_start && at_end) {
             return;
         }
@@ -114,19 +154,26 @@ pub fn trace_into(
         });
     };
 
+    let mut open_at_start = false;
     for step in 0..=major as u32 {
         if hit(x, y) {
             if first.is_none() {
                 first = Some((step, x, y));
+                open_at_start = lead <= allowed;
             }
             last = (step, x, y);
+            misses = 0;
+        } else if joined(x, y, step) {
             misses = 0;
         } else if let Some(open) = first {
             misses += 1;
             if misses > allowed {
-                emit(open, last, false, out);
+                emit(open, last, open_at_start, false, out);
                 first = None;
+                lead = u32::MAX;
             }
+        } else {
+            lead = lead.saturating_add(1);
         }
         if err > 0 {
             if x_major {
@@ -144,7 +191,7 @@ pub fn trace_into(
         }
     }
     if let Some(open) = first {
-        emit(open, last, true, out);
+        emit(open, last, open_at_start, true, out);
     }
 }
 
@@ -254,11 +301,24 @@ impl TracedEdges {
     /// Traces edge `id` along `edge` and records it. An id already recorded keeps its first
     /// trace.
     pub fn trace(&mut self, image: &IdImage, id: u32, edge: &ProjectedEdge, params: TraceParams) {
+        self.trace_joined(image, id, edge, params, [&[], &[]]);
+    }
+
+    /// [`TracedEdges::trace`] with the ids of the edges meeting it at each end (see
+    /// [`trace_joined_into`]).
+    pub fn trace_joined(
+        &mut self,
+        image: &IdImage,
+        id: u32,
+        edge: &ProjectedEdge,
+        params: TraceParams,
+        end_ids: [&[u32]; 2],
+    ) {
         if self.get(id).is_some() {
             return;
         }
         let start = self.segments.len() as u32;
-        trace_into(image, id, edge, params, &mut self.segments);
+        trace_joined_into(image, id, edge, params, end_ids, &mut self.segments);
         let end = self.segments.len() as u32;
         let slot = id as usize;
         if slot >= self.slots.len() {

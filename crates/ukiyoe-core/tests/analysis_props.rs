@@ -185,14 +185,14 @@ proptest! {
         let edges = scene_important_edges(&scene, &camera).unwrap();
         let ids = reference(&scene, &camera, &edges, reference_grid, &noise);
         let mut timings = Timings::default();
-        let art = analyse(&scene, &camera, &edges, &ids, output, &mut timings).unwrap();
+        let art = analyse(&scene, &camera, &edges, &ids, output, None, &mut timings).unwrap();
         check_inside(&art, output, &scene)?;
         prop_assert!(timings.scan >= 0.0 && timings.trace >= 0.0 && timings.link >= 0.0);
 
         // Every traced segment lands in exactly one polyline; every polyline is one object's.
         let visible = scan(&ids, max_edge_id(&scene));
         let traced = trace_visible(&scene, &camera, &edges, &ids, &visible);
-        let lines = link_traced(&scene, &edges, &traced, &visible);
+        let lines = link_traced(&scene, &camera, &edges, &traced, &visible, ids.grid(), None);
         for t in traced.iter() {
             let uses = lines.iter().flat_map(|l| &l.edges).filter(|&&e| e == t.id).count();
             prop_assert_eq!(uses, t.segments.len());
@@ -203,7 +203,7 @@ proptest! {
             prop_assert!(line.edges.iter().all(|&id| id > e.id_offset && id <= e.id_offset + count));
         }
         // Deterministic.
-        let again = analyse(&scene, &camera, &edges, &ids, output, &mut Timings::default()).unwrap();
+        let again = analyse(&scene, &camera, &edges, &ids, output, None, &mut Timings::default()).unwrap();
         prop_assert_eq!(art, again);
     }
 
@@ -225,7 +225,7 @@ proptest! {
             })
             .collect();
         let ids = IdImage::new(reference_grid.width, reference_grid.height, ids).unwrap();
-        let art = analyse(&scene, &camera, &edges, &ids, reference_grid, &mut Timings::default())
+        let art = analyse(&scene, &camera, &edges, &ids, reference_grid, None, &mut Timings::default())
             .unwrap();
         check_inside(&art, reference_grid, &scene)?;
     }
@@ -263,7 +263,7 @@ proptest! {
     ) {
         let grid = PixelGrid { width: 64, height: 64 };
         let points = points.iter().map(|&p| Vec2::from(p)).collect();
-        let line = Polyline { object: 0, points, edges: vec![] };
+        let line = Polyline { object: 0, points, ..Polyline::default() };
         let params = StripParams { width_px, min_length_px: 0.0, scale_limit };
         let strips = build_strips(std::slice::from_ref(&line), grid, grid, &[params]);
         let centres: Vec<Vec2> = strips

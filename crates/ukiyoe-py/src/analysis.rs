@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 use ukiyoe_core::camera::{Camera, PixelGrid};
 use ukiyoe_core::frame::Timings;
 use ukiyoe_core::lines::{self, ObjectEdges};
+use ukiyoe_core::link::Polyline;
 use ukiyoe_core::scan::{IdImage, VisibleEdges};
 use ukiyoe_core::scene::Scene;
 use ukiyoe_core::trace::TracedEdges;
@@ -30,9 +31,9 @@ type EdgesOut<'py> = (
 /// end touches its edge end (s, 2) bool).
 type TracedOut<'py> = (u32, Bound<'py, PyArray3<f32>>, Bound<'py, PyArray2<bool>>);
 
-/// Ribbons: (vertices (n, 8) uint32, triangles (t, 3) uint32). A vertex row is the core's
-/// `StripVertex` as it goes to the GPU: x, y, along_px, across, length_px, width_px as
-/// float32 bits, then polyline and object.
+/// Ribbons: (vertices (n, 9) uint32, triangles (t, 3) uint32). A vertex row is the core's
+/// `StripVertex` as it goes to the GPU: x, y, along_px, across, length_px, width_px,
+/// arc_origin_px as float32 bits, then polyline and object.
 type StripsOut<'py> = (Bound<'py, PyArray2<u32>>, Bound<'py, PyArray2<u32>>);
 
 fn core_inputs(scene: SceneDesc<'_>, camera: CameraDesc) -> PyResult<(Scene, Camera)> {
@@ -129,6 +130,15 @@ pub fn trace<'py>(
         .collect()
 }
 
+/// The stateless linking of the traced edges (reference pixels).
+fn linked(scene: &Scene, camera: &Camera, image: &IdImage) -> Result<Vec<Polyline>> {
+    let (edges, visible, traced) = traced(scene, camera, image)?;
+    let grid = image.grid();
+    Ok(lines::link_traced(
+        scene, camera, &edges, &traced, &visible, grid, None,
+    ))
+}
+
 /// Traced segments linked into polylines, in reference pixels.
 #[pyfunction]
 pub fn link<'py>(
@@ -139,12 +149,7 @@ pub fn link<'py>(
 ) -> PyResult<Vec<PolylineOut<'py>>> {
     let (scene, camera) = core_inputs(scene, camera)?;
     let image = id_image_from(ids)?;
-    let polylines = py.detach(|| {
-        guard(|| {
-            let (edges, visible, traced) = traced(&scene, &camera, &image)?;
-            Ok(lines::link_traced(&scene, &edges, &traced, &visible))
-        })
-    })?;
+    let polylines = py.detach(|| guard(|| linked(&scene, &camera, &image)))?;
     polylines_out(py, &polylines)
 }
 
@@ -163,14 +168,13 @@ pub fn strips<'py>(
     let strips = py.detach(|| {
         guard(|| {
             let output = output_grid(width, height)?;
-            let (edges, visible, traced) = traced(&scene, &camera, &image)?;
-            let polylines = lines::link_traced(&scene, &edges, &traced, &visible);
+            let polylines = linked(&scene, &camera, &image)?;
             Ok(lines::line_strips(&scene, &polylines, image.grid(), output))
         })
     })?;
     let words: &[u32] = bytemuck::cast_slice(&strips.vertices);
     Ok((
-        rows_array::<u32, 8>(py, words)?,
+        rows_array::<u32, 9>(py, words)?,
         rows_array::<u32, 3>(py, &strips.indices)?,
     ))
 }
@@ -192,7 +196,7 @@ pub fn analyse<'py>(
             let output = output_grid(width, height)?;
             let edges = lines::scene_important_edges(&scene, &camera)?;
             let mut timings = Timings::default();
-            let art = lines::analyse(&scene, &camera, &edges, &image, output, &mut timings)?;
+            let art = lines::analyse(&scene, &camera, &edges, &image, output, None, &mut timings)?;
             Ok((art, timings))
         })
     })?;

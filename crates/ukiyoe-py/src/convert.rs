@@ -278,7 +278,7 @@ fn dimension(n: usize) -> PyResult<u32> {
     u32::try_from(n).map_err(|_| PyValueError::new_err(format!("array side {n} is too large")))
 }
 
-fn contiguous(e: numpy::AsSliceError) -> PyErr {
+pub fn contiguous(e: numpy::AsSliceError) -> PyErr {
     PyValueError::new_err(format!("array must be C-contiguous ({e})"))
 }
 
@@ -328,8 +328,16 @@ pub fn rows_array<'py, T: Element + Clone, const DIMS: usize>(
     Ok(array.into_pyarray(py))
 }
 
-/// One polyline: (object index, (k, 2) float32 points, (m,) uint32 global edge ids).
-pub type PolylineOut<'py> = (u32, Bound<'py, PyArray2<f32>>, Bound<'py, PyArray1<u32>>);
+/// One polyline: (object index, (k, 2) float32 points, (m,) uint32 global edge ids, stroke
+/// id, brush origin in pixels, (m,) float32 brush coordinate of each edge's start).
+pub type PolylineOut<'py> = (
+    u32,
+    Bound<'py, PyArray2<f32>>,
+    Bound<'py, PyArray1<u32>>,
+    u64,
+    f32,
+    Bound<'py, PyArray1<f32>>,
+);
 
 pub fn polylines_out<'py>(
     py: Python<'py>,
@@ -339,7 +347,14 @@ pub fn polylines_out<'py>(
         .iter()
         .map(|p| {
             let points = rows_array::<f32, 2>(py, bytemuck::cast_slice::<Vec2, f32>(&p.points))?;
-            Ok((p.object, points, PyArray1::from_slice(py, &p.edges)))
+            Ok((
+                p.object,
+                points,
+                PyArray1::from_slice(py, &p.edges),
+                p.id,
+                p.arc_origin_px,
+                PyArray1::from_slice(py, &p.edge_arc_px),
+            ))
         })
         .collect()
 }

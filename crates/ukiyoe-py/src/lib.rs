@@ -4,6 +4,7 @@
 
 mod analysis;
 mod camera;
+mod coherence;
 mod convert;
 mod error;
 mod renderer;
@@ -17,6 +18,8 @@ mod _ukiyoe {
     use super::analysis::{analyse, important_edges, link, max_edge_id, scan, strips, trace};
     #[pymodule_export]
     use super::camera::{fit_camera, project_points, validate_camera};
+    #[pymodule_export]
+    use super::coherence::coherence;
     #[pymodule_export]
     use super::error::_raise_for_test;
     #[pymodule_export]

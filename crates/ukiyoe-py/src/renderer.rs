@@ -99,6 +99,28 @@ impl PyRenderer {
         ))
     }
 
+    /// Whether each frame continues the strokes of the one before.
+    #[getter]
+    fn coherent(&self) -> PyResult<bool> {
+        Ok(self.with(|r| Ok(r.coherent()))?)
+    }
+
+    #[setter]
+    fn set_coherent(&self, coherent: bool) -> PyResult<()> {
+        Ok(self.with(|r| {
+            r.set_coherent(coherent);
+            Ok(())
+        })?)
+    }
+
+    /// Forgets the remembered chains.
+    fn reset(&self) -> PyResult<()> {
+        Ok(self.with(|r| {
+            r.reset();
+            Ok(())
+        })?)
+    }
+
     /// (width, height) of the reference id image.
     #[getter]
     fn reference_size(&self) -> PyResult<(u32, u32)> {

@@ -9,6 +9,7 @@ use crate::error::{Error, Result};
 use crate::frame::{Frame, RenderOptions, Timings};
 use crate::lines::{self, ObjectEdges};
 use crate::link::Polyline;
+use crate::memory::ChainMemory;
 use crate::scan::IdImage;
 use crate::scene::Scene;
 use crate::strips::Strips;
@@ -92,6 +93,9 @@ pub struct Renderer {
     /// This frame's visible objects, nearest first.
     order: Vec<usize>,
     output_readback: Readback,
+    /// Each object's chains in the last frame, when strokes are coherent.
+    chains: ChainMemory,
+    coherent: bool,
 }
 
 fn ms_since(start: Instant) -> f64 {
@@ -148,6 +152,8 @@ impl Renderer {
                 sheet: None,
                 order: Vec::new(),
                 output_readback: Readback::default(),
+                chains: ChainMemory::default(),
+                coherent: true,
                 options,
                 context,
             })
@@ -169,8 +175,38 @@ impl Renderer {
             self.reference =
                 context.capture(|| ReferencePass::new(&context, &self.layouts, &options))?;
         }
+        // Remembered chains are in the old pixels.
+        if (options.width, options.height, options.reference_size())
+            != (
+                self.options.width,
+                self.options.height,
+                self.options.reference_size(),
+            )
+        {
+            self.chains.clear();
+        }
         self.options = options;
         Ok(())
+    }
+
+    /// Whether each frame continues the strokes of the one before (on by default): chains are
+    /// seeded from the last frame's, keep their stroke ids and carry their brush coordinates.
+    /// Off, every frame depends on scene and camera alone, as in the paper.
+    pub fn coherent(&self) -> bool {
+        self.coherent
+    }
+
+    /// Turns coherent strokes on or off; off also forgets the remembered chains.
+    pub fn set_coherent(&mut self, coherent: bool) {
+        self.coherent = coherent;
+        if !coherent {
+            self.chains.clear();
+        }
+    }
+
+    /// Forgets the remembered chains: the next frame is drawn as by a fresh renderer.
+    pub fn reset(&mut self) {
+        self.chains.clear();
     }
 
     /// The adapter this renderer draws with.
@@ -412,7 +448,9 @@ impl Renderer {
         self.context.queue().submit([colour]);
         timings.colour += ms_since(start);
         let ids = self.read_reference(timings)?;
-        let art = lines::analyse(scene, camera, &edges, &ids, self.output_grid(), timings)?;
+        let output = self.output_grid();
+        let memory = self.coherent.then_some(&mut self.chains);
+        let art = lines::analyse(scene, camera, &edges, &ids, output, memory, timings)?;
         self.draw_strokes(scene, &art.strips, target, format, debug, readback, timings)?;
         Ok((ids, art))
     }

@@ -18,7 +18,7 @@ const STRIP_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout
     array_stride: size_of::<StripVertex>() as u64,
     step_mode: wgpu::VertexStepMode::Vertex,
     attributes: &wgpu::vertex_attr_array![
-        0 => Float32x2, 1 => Float32, 2 => Float32, 3 => Float32, 4 => Float32
+        0 => Float32x2, 1 => Float32, 2 => Float32, 3 => Float32, 4 => Float32, 5 => Float32
     ],
 };
 

@@ -77,7 +77,7 @@ pub const KEY_HELP: &[(&str, &str)] = &[
     ("left drag", "orbit"),
     ("right / middle drag", "pan"),
     ("wheel", "zoom"),
-    ("R", "reset camera"),
+    ("R", "reset camera (and strokes)"),
     ("F", "fit the scene"),
     ("1 / 2 / 3", "toggle boundary / crease / silhouette lines of the selected object"),
     ("Tab", "select the next object"),

@@ -190,6 +190,11 @@ impl Presenter {
         self.config.present_mode
     }
 
+    /// Forgets the strokes of earlier frames (the renderer's chain memory).
+    pub fn reset_strokes(&mut self) {
+        self.renderer.reset();
+    }
+
     /// Changes the render options; a new size also resizes the surface.
     pub fn set_options(&mut self, options: RenderOptions) -> Result<()> {
         let resized = (options.width, options.height) != (self.config.width, self.config.height);

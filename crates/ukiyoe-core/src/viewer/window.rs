@@ -374,6 +374,10 @@ impl App {
             Action::ResetCamera => {
                 self.orbit = Orbit::from_camera(&self.home, self.orbit_bounds());
                 self.camera = self.home;
+                // The first view again, drawn as it was first drawn.
+                if let Some(presenter) = &mut self.presenter {
+                    presenter.reset_strokes();
+                }
             }
             Action::FitCamera => {
                 self.orbit.fit(self.aspect());

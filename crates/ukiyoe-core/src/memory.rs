@@ -1,0 +1,476 @@
+//! Chain memory: what a renderer keeps of each object's chains from one frame to the next, so
+//! strokes hold together and hold still in motion (after Kalnins et al., "Coherent stylized
+//! silhouettes", 2003).
+//!
+//! The next frame's linker seeds its chains from these (same head edge, same direction) and
+//! prefers each edge's previous neighbours (see [`crate::link::link`]). After linking,
+//! [`ChainMemory::carry`] matches the new chains to the old ones by the edges they share: a
+//! matched chain keeps its stroke id, and its brush coordinate origin is chosen by a robust
+//! vote (the median) over the shared edges, so that they keep their place along the brush.
+
+use glam::Vec2;
+
+use crate::lines::ObjectEdges;
+use crate::link::Polyline;
+use crate::params::LineParams;
+use crate::scene::{Object, Scene};
+use crate::strips::arc_lengths;
+
+/// One chain of the previous frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RememberedChain {
+    /// Its stroke id.
+    pub id: u64,
+    /// Local edge ids of the object's mesh, in travel order.
+    pub edges: Vec<u32>,
+    /// Per edge: travelled from its end 1 to its end 0.
+    pub reversed: Vec<bool>,
+    /// Its first and last points (output pixels).
+    pub ends: [Vec2; 2],
+    /// The brush coordinate (output pixels) at its first point.
+    pub origin_px: f32,
+    /// Per edge: the arc length (output pixels) from the first point to where its part began.
+    pub arc_px: Vec<f32>,
+}
+
+/// One object's chains of the previous frame, with what they were made from.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ObjectChains {
+    mesh: u64,
+    params: LineParams,
+    chains: Vec<RememberedChain>,
+    /// (local edge id, chain, position in it) for every edge of every chain, sorted (an edge
+    /// traced in pieces is in several chains).
+    places: Vec<(u32, u32, u32)>,
+}
+
+impl ObjectChains {
+    fn new(mesh: u64, params: LineParams, chains: Vec<RememberedChain>) -> Self {
+        let mut places: Vec<(u32, u32, u32)> = chains
+            .iter()
+            .enumerate()
+            .flat_map(|(c, chain)| {
+                chain
+                    .edges
+                    .iter()
+                    .enumerate()
+                    .map(move |(k, &e)| (e, c as u32, k as u32))
+            })
+            .collect();
+        places.sort_unstable();
+        Self {
+            mesh,
+            params,
+            chains,
+            places,
+        }
+    }
+
+    /// Where local edge `edge` was: (chain, position) in chain order.
+    fn places_of(&self, edge: u32) -> impl Iterator<Item = (usize, usize)> + '_ {
+        let from = self.places.partition_point(|p| p.0 < edge);
+        self.places[from..]
+            .iter()
+            .take_while(move |p| p.0 == edge)
+            .map(|&(_, c, k)| (c as usize, k as usize))
+    }
+
+    /// The chains, in the order they were linked.
+    pub fn chains(&self) -> &[RememberedChain] {
+        &self.chains
+    }
+
+    /// The neighbour that local edge `edge` had in its previous chain at its end vertex
+    /// `vertex` (`ends` are the edge's two vertices), if any, with the end of the neighbour
+    /// (0 or 1) that the chain met there: a chain run the other way meets it where it left.
+    pub fn neighbour_at(&self, edge: u32, ends: [u32; 2], vertex: u32) -> Option<(u32, usize)> {
+        self.places_of(edge).find_map(|(c, k)| {
+            let chain = &self.chains[c];
+            // The end the chain entered the edge from.
+            let entry = if chain.reversed[k] { ends[1] } else { ends[0] };
+            if vertex == entry {
+                let j = k.checked_sub(1)?;
+                Some((chain.edges[j], usize::from(!chain.reversed[j])))
+            } else {
+                let j = k + 1;
+                Some((*chain.edges.get(j)?, usize::from(chain.reversed[j])))
+            }
+        })
+    }
+
+    /// Whether local edge `edge` was in one of the chains.
+    pub fn remembers(&self, edge: u32) -> bool {
+        self.places_of(edge).next().is_some()
+    }
+}
+
+/// The chains of every object in the last frame a renderer drew, and the next stroke id.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChainMemory {
+    objects: Vec<Option<ObjectChains>>,
+    next_id: u64,
+    /// What an object without remembered chains links with.
+    none: ObjectChains,
+}
+
+impl Default for ChainMemory {
+    fn default() -> Self {
+        Self {
+            objects: Vec::new(),
+            next_id: 1,
+            none: ObjectChains::default(),
+        }
+    }
+}
+
+impl ChainMemory {
+    /// Forgets every chain; stroke ids start again from 1.
+    pub fn clear(&mut self) {
+        *self = Self::default();
+    }
+
+    /// Whether no chain is remembered.
+    pub fn is_empty(&self) -> bool {
+        self.objects
+            .iter()
+            .all(|o| o.as_ref().is_none_or(|o| o.chains.is_empty()))
+    }
+
+    /// The chains scene object `index` drew last frame, if it still has the same mesh and
+    /// line parameters (a changed mesh or line style starts it afresh).
+    pub fn previous(&self, index: usize, object: &Object) -> Option<&ObjectChains> {
+        self.objects
+            .get(index)?
+            .as_ref()
+            .filter(|o| o.mesh == object.mesh.id() && o.params == object.lines.params)
+    }
+
+    /// [`ChainMemory::previous`], or no chains: what object `index` links with this frame.
+    pub fn chains_for(&self, index: usize, object: &Object) -> &ObjectChains {
+        self.previous(index, object).unwrap_or(&self.none)
+    }
+
+    /// Gives `polylines` (output pixels, as linked with this memory's hints) their stroke ids,
+    /// brush origins and per-edge brush coordinates, then remembers them as the chains of
+    /// this frame. `edges` are the frame's important edges (for the global → local ids).
+    ///
+    /// A new chain takes the id of the previous chain it shares the most edges with, the
+    /// largest overlaps matched first, each previous chain once; ties go to the earlier
+    /// chain. Its origin is the median, over the shared edges travelled the same way, of how
+    /// far the brush coordinate would otherwise move. Unmatched chains get new ids.
+    pub fn carry(&mut self, scene: &Scene, edges: &[ObjectEdges], polylines: &mut Vec<Polyline>) {
+        let mut offsets = vec![None; scene.objects.len()];
+        for e in edges {
+            if let Some(slot) = offsets.get_mut(e.object as usize) {
+                *slot = Some(e.id_offset);
+            }
+        }
+        let mut members: Vec<Vec<usize>> = vec![Vec::new(); scene.objects.len()];
+        for (i, p) in polylines.iter().enumerate() {
+            if let Some(m) = members.get_mut(p.object as usize) {
+                m.push(i);
+            }
+        }
+        let mut next = Vec::with_capacity(scene.objects.len());
+        let mut next_id = self.next_id;
+        // Polylines continuing a previous chain come in its order, new ones after them.
+        let mut order: Vec<(usize, usize, usize)> = (0..polylines.len())
+            .map(|i| (usize::MAX, usize::MAX, i))
+            .collect();
+        for (index, object) in scene.objects.iter().enumerate() {
+            let offset = offsets[index].unwrap_or(0);
+            let local = |id: u32| id.wrapping_sub(offset).wrapping_sub(1);
+            let width = object.lines.params.stroke_width_px;
+            let mine = &members[index];
+            let previous = self.previous(index, object);
+            let matches = match previous {
+                Some(previous) => match_chains(
+                    mine.iter().map(|&i| polylines[i].edges.as_slice()),
+                    |e, out: &mut Vec<u32>| {
+                        out.extend(previous.places_of(local(e)).map(|(c, _)| c as u32))
+                    },
+                    previous.chains.len(),
+                    |m, c| ends_apart(path_ends(&polylines[mine[m]]), previous.chains[c].ends),
+                ),
+                None => vec![None; mine.len()],
+            };
+            if let Some(previous) = previous {
+                for (&i, &matched) in mine.iter().zip(&matches) {
+                    if matched.is_some_and(|c| runs_against(previous, c, &polylines[i], local)) {
+                        polylines[i].reverse();
+                    }
+                }
+            }
+            // Arc length (output pixels) where each edge's part begins, per polyline.
+            let arcs: Vec<Vec<f32>> = mine
+                .iter()
+                .map(|&i| {
+                    let p = &polylines[i];
+                    let at = arc_lengths(&p.points, width);
+                    p.edge_spans
+                        .iter()
+                        .map(|&[s, _]| at.get(s as usize).copied().unwrap_or(0.0))
+                        .collect()
+                })
+                .collect();
+            let mut ranked: Vec<(usize, usize, Vec<f32>, Option<usize>)> = mine
+                .iter()
+                .zip(arcs)
+                .zip(matches)
+                .map(|((&i, arc), matched)| (matched.unwrap_or(usize::MAX), i, arc, matched))
+                .collect();
+            ranked.sort_unstable_by_key(|r| (r.0, r.1));
+            let mut remembered = Vec::with_capacity(mine.len());
+            for (rank, i, arc, matched) in ranked {
+                order[i] = (index, rank, i);
+                let p = &mut polylines[i];
+                let (id, origin) = match (matched, previous) {
+                    (Some(c), Some(previous)) => {
+                        let old = &previous.chains[c];
+                        (old.id, carried_origin(previous, c, p, &arc, local))
+                    }
+                    _ => {
+                        let id = next_id;
+                        next_id += 1;
+                        (id, 0.0)
+                    }
+                };
+                p.id = id;
+                p.arc_origin_px = origin;
+                p.edge_arc_px = arc.iter().map(|a| a + origin).collect();
+                let p = &polylines[i];
+                remembered.push(RememberedChain {
+                    id,
+                    edges: p.edges.iter().map(|&e| local(e)).collect(),
+                    reversed: p.edge_reversed.clone(),
+                    ends: path_ends(p),
+                    origin_px: origin,
+                    arc_px: arc,
+                });
+            }
+            next.push(Some(ObjectChains::new(
+                object.mesh.id(),
+                object.lines.params,
+                remembered,
+            )));
+        }
+        self.objects = next;
+        self.next_id = next_id;
+        order.sort_unstable();
+        let mut taken: Vec<Option<Polyline>> = polylines.drain(..).map(Some).collect();
+        polylines.extend(order.into_iter().filter_map(|(_, _, i)| taken[i].take()));
+    }
+}
+
+/// For each chain (its edge ids), the previous chain it continues: the one it shares the most
+/// edges with (`previous_of` adds an edge's previous chains to a list), the largest overlaps
+/// matched first, each previous chain at most once; between equal overlaps the nearer pair
+/// (`apart` gives how far chain m lies from previous chain c: pieces of one edge share its
+/// id), then the earlier chain on either side.
+pub fn match_chains<'a>(
+    chains: impl Iterator<Item = &'a [u32]>,
+    previous_of: impl Fn(u32, &mut Vec<u32>),
+    previous_count: usize,
+    apart: impl Fn(usize, usize) -> f32,
+) -> Vec<Option<usize>> {
+    // (shared edges, chain, previous chain), largest overlaps first.
+    let mut overlaps: Vec<(u32, usize, usize, f32)> = Vec::new();
+    let mut shared: Vec<u32> = Vec::new();
+    let mut count = 0;
+    for (m, edges) in chains.enumerate() {
+        count += 1;
+        shared.clear();
+        for &e in edges {
+            previous_of(e, &mut shared);
+        }
+        shared.sort_unstable();
+        for run in shared.chunk_by(|a, b| a == b) {
+            let c = run[0] as usize;
+            overlaps.push((run.len() as u32, m, c, apart(m, c)));
+        }
+    }
+    overlaps.sort_by(|a, b| {
+        b.0.cmp(&a.0)
+            .then(a.3.total_cmp(&b.3))
+            .then(a.1.cmp(&b.1))
+            .then(a.2.cmp(&b.2))
+    });
+    let mut taken = vec![false; previous_count];
+    let mut matched = vec![None; count];
+    for (_, m, c, _) in overlaps {
+        if matched[m].is_none() && c < previous_count && !taken[c] {
+            matched[m] = Some(c);
+            taken[c] = true;
+        }
+    }
+    matched
+}
+
+/// A polyline's first and last points.
+pub fn path_ends(p: &Polyline) -> [Vec2; 2] {
+    [
+        p.points.first().copied().unwrap_or_default(),
+        p.points.last().copied().unwrap_or_default(),
+    ]
+}
+
+/// How far apart two paths' ends are, in pixels (the sum at both ends, either way round).
+pub fn ends_apart(a: [Vec2; 2], b: [Vec2; 2]) -> f32 {
+    let along = a[0].distance(b[0]) + a[1].distance(b[1]);
+    let against = a[0].distance(b[1]) + a[1].distance(b[0]);
+    along.min(against)
+}
+
+/// Whether `p` runs along more of the edges it shares with previous chain `c` against their
+/// old direction than with it: then it is turned round, so that the brush keeps its direction
+/// on the model even where the linker reached a chain from its other end.
+fn runs_against(
+    previous: &ObjectChains,
+    c: usize,
+    p: &Polyline,
+    local: impl Fn(u32) -> u32,
+) -> bool {
+    let old = &previous.chains[c];
+    let (mut with, mut against) = (0u32, 0u32);
+    for (&e, &reversed) in p.edges.iter().zip(&p.edge_reversed) {
+        if let Some((_, k)) = previous.places_of(local(e)).find(|&(chain, _)| chain == c) {
+            if old.reversed[k] == reversed {
+                with += 1;
+            } else {
+                against += 1;
+            }
+        }
+    }
+    against > with
+}
+
+/// The brush origin for polyline `p` matched to previous chain `c`: the old origin plus the
+/// median, over the edges both travel the same way, of how far their arc length from the
+/// first point fell (exactly the old origin when nothing moved).
+fn carried_origin(
+    previous: &ObjectChains,
+    c: usize,
+    p: &Polyline,
+    arc: &[f32],
+    local: impl Fn(u32) -> u32,
+) -> f32 {
+    let old = &previous.chains[c];
+    let mut shifts: Vec<f32> = p
+        .edges
+        .iter()
+        .zip(&p.edge_reversed)
+        .zip(arc)
+        .filter_map(|((&e, &reversed), &a)| {
+            let (_, k) = previous
+                .places_of(local(e))
+                .find(|&(chain, _)| chain == c)?;
+            (old.reversed[k] == reversed).then(|| old.arc_px[k] - a)
+        })
+        .filter(|s| s.is_finite())
+        .collect();
+    if shifts.is_empty() {
+        return 0.0;
+    }
+    shifts.sort_by(f32::total_cmp);
+    old.origin_px + shifts[shifts.len() / 2]
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use super::*;
+    use crate::important::ImportantEdges;
+    use crate::mesh::Mesh;
+
+    /// A strip of five edges 0–1–2–3–4–5 along x (10 px each), as one object.
+    fn scene() -> Scene {
+        let p: Vec<[f32; 3]> = (0..6)
+            .map(|i| [i as f32 * 10.0, 0.0, 0.0])
+            .chain((0..5).map(|i| [i as f32 * 10.0 + 5.0, 10.0, 0.0]))
+            .collect();
+        let t: Vec<[u32; 3]> = (0..5).map(|i| [i, i + 1, 6 + i]).collect();
+        Scene {
+            objects: vec![Object::new(Arc::new(Mesh::new(&p, &t).unwrap()))],
+            lights: vec![],
+        }
+    }
+
+    fn edges() -> Vec<ObjectEdges> {
+        vec![ObjectEdges {
+            object: 0,
+            id_offset: 0,
+            important: ImportantEdges::default(),
+        }]
+    }
+
+    /// A polyline over global edge ids `ids`, 10 px per edge from `x0`.
+    fn line(x0: f32, ids: &[u32]) -> Polyline {
+        Polyline {
+            object: 0,
+            points: (0..=ids.len())
+                .map(|k| Vec2::new(x0 + 10.0 * k as f32, 0.0))
+                .collect(),
+            edges: ids.to_vec(),
+            edge_spans: (0..ids.len() as u32).map(|k| [k, k + 1]).collect(),
+            edge_reversed: vec![false; ids.len()],
+            ..Polyline::default()
+        }
+    }
+
+    #[test]
+    fn a_chain_that_grows_at_its_head_keeps_its_id_and_brush_place() {
+        let scene = scene();
+        let mut memory = ChainMemory::default();
+        let mut first = vec![line(20.0, &[3, 4, 5])];
+        memory.carry(&scene, &edges(), &mut first);
+        assert_eq!((first[0].id, first[0].arc_origin_px), (1, 0.0));
+        assert_eq!(first[0].edge_arc_px, vec![0.0, 10.0, 20.0]);
+        // One more edge in front: the old edges keep their coordinates.
+        let mut second = vec![line(10.0, &[2, 3, 4, 5])];
+        memory.carry(&scene, &edges(), &mut second);
+        assert_eq!(second[0].id, 1);
+        assert_eq!(second[0].arc_origin_px, -10.0);
+        assert_eq!(second[0].edge_arc_px, vec![-10.0, 0.0, 10.0, 20.0]);
+        // The chain is 1, 2, 3, 4 (local ids), travelled from each edge's end 0.
+        let previous = memory.previous(0, &scene.objects[0]).unwrap();
+        let ends = scene.objects[0].mesh.edges().edges()[2].v;
+        assert_eq!(previous.neighbour_at(2, ends, ends[0]), Some((1, 1)));
+        assert_eq!(previous.neighbour_at(2, ends, ends[1]), Some((3, 0)));
+        assert!(previous.remembers(1) && !previous.remembers(0));
+    }
+
+    #[test]
+    fn a_split_chain_keeps_its_id_on_the_larger_part() {
+        let scene = scene();
+        let mut memory = ChainMemory::default();
+        let mut first = vec![line(0.0, &[1, 2, 3, 4, 5])];
+        memory.carry(&scene, &edges(), &mut first);
+        let mut second = vec![line(0.0, &[1]), line(10.0, &[2, 3, 4, 5])];
+        memory.carry(&scene, &edges(), &mut second);
+        // The continuing chain comes first, in the old chain's place.
+        assert_eq!(
+            (second[0].edges.len(), second[0].id, second[1].id),
+            (4, 1, 2)
+        );
+        assert_eq!(second[0].arc_origin_px, 10.0);
+    }
+
+    #[test]
+    fn a_changed_mesh_or_line_style_starts_afresh() {
+        let mut scene = scene();
+        let mut memory = ChainMemory::default();
+        memory.carry(&scene, &edges(), &mut vec![line(0.0, &[1, 2])]);
+        assert!(memory.previous(0, &scene.objects[0]).is_some());
+        scene.objects[0].lines.params.link_depth = 1;
+        assert!(memory.previous(0, &scene.objects[0]).is_none());
+        let mut other = self::scene();
+        other.objects[0].lines.params.link_depth = 1;
+        assert!(memory.previous(0, &other.objects[0]).is_none());
+        memory.clear();
+        assert!(memory.is_empty());
+        let mut again = vec![line(0.0, &[1, 2])];
+        memory.carry(&scene, &edges(), &mut again);
+        assert_eq!(again[0].id, 1);
+    }
+}
