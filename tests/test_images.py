@@ -42,11 +42,17 @@ SCENES: dict[str, Callable[[], tuple[ue.Scene, ue.Camera]]] = {
 }
 
 
+@pytest.mark.parametrize("coherent", [False, True], ids=["stateless", "coherent"])
 @pytest.mark.parametrize("name", sorted(SCENES))
 def test_image_matches_its_reference(
-    renderer: ue.Renderer, gpu: ue.AdapterInfo, regenerate_references: bool, name: str
+    gpu: ue.AdapterInfo, regenerate_references: bool, name: str, coherent: bool
 ) -> None:
+    # A fresh renderer: the paper's stateless frame, and a coherent renderer's first frame
+    # (which also joins strokes whose ends meet), against the same reference.
     scene, camera = SCENES[name]()
+    renderer = ue.Renderer(*SMALL, coherent=coherent)
+    if regenerate_references and coherent:
+        pytest.skip("references are made by the stateless renderer")
     image = renderer.render_frame(scene, camera).image
     assert image.shape == (SMALL[1], SMALL[0], 4)
     assert image[..., :3].min() < 80 and image[..., :3].std() > 10  # lines and colour drawn
@@ -67,7 +73,8 @@ def test_image_matches_its_reference(
     diff = np.abs(image[..., :3].astype(np.int16) - expected[..., :3].astype(np.int16))
     mean, p99 = float(diff.mean()), float(np.percentile(diff, 99))
     mean_max, p99_max = TOLERANCES[name]
-    actual_path, diff_path = DIFFS / f"{name}-actual.png", DIFFS / f"{name}-difference.png"
+    stem = f"{name}-{'coherent' if coherent else 'stateless'}"
+    actual_path, diff_path = DIFFS / f"{stem}-actual.png", DIFFS / f"{stem}-difference.png"
     if mean <= mean_max and p99 <= p99_max:
         actual_path.unlink(missing_ok=True)
         diff_path.unlink(missing_ok=True)

@@ -8,6 +8,8 @@
     ukiyoe turntable MODEL -o out.gif|out.mp4 [--frames 120] [--size 640x360] [--fps 30]
     ukiyoe view MODEL [--size 1280x720] [--frames N] [--screenshot shot.png] [--no-vsync]
     ukiyoe bench [MODEL ...] [--size 1280x720] [--frames 30]
+    ukiyoe bench --coherence [MODEL ...] [--frames 36] [--steps 0.25,2] [--motions orbit,turn,dolly]
+    ukiyoe bench --tessellation
     ukiyoe info
 """
 
@@ -87,7 +89,23 @@ def _parser() -> argparse.ArgumentParser:
     bench = commands.add_parser("bench", help="time each stage on the paper's scenes")
     bench.add_argument("models", nargs="*", type=Path, help="models (default: paper scenes)")
     bench.add_argument("--size", type=_size, default=(1280, 720), help="WIDTHxHEIGHT")
-    bench.add_argument("--frames", type=int, default=30, help="timed frames per scene")
+    bench.add_argument("--frames", type=int, help="timed frames per scene (30) or per motion (36)")
+    bench.add_argument(
+        "--coherence",
+        action="store_true",
+        help="measure how strokes hold still in motion, stateless and coherent",
+    )
+    bench.add_argument(
+        "--steps", type=_floats, default=(0.25, 2.0), help="motion steps per frame (degrees)"
+    )
+    bench.add_argument(
+        "--motions", type=_words, default=("orbit", "turn", "dolly"), help="orbit,turn,dolly"
+    )
+    bench.add_argument(
+        "--tessellation",
+        action="store_true",
+        help="strokes and ink of an icosphere's outline from 20k to 1.3M triangles",
+    )
 
     commands.add_parser("info", help="version, adapters, driver and limits")
     return parser
@@ -225,12 +243,37 @@ def _has_video_backend() -> bool:
     return any(importlib.util.find_spec(m) is not None for m in ("imageio_ffmpeg", "av"))
 
 
+def _floats(text: str) -> tuple[float, ...]:
+    try:
+        return tuple(float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected numbers like 0.25,2, got {text!r}") from None
+
+
+def _words(text: str) -> tuple[str, ...]:
+    return tuple(w for w in text.split(",") if w)
+
+
 def _bench(args: argparse.Namespace) -> int:
+    if args.tessellation:
+        from .coherence import format_tessellation, run_tessellation
+
+        print(format_tessellation(run_tessellation()))
+        return 0
+    frames = args.frames if args.frames is not None else (36 if args.coherence else 30)
+    if frames < (2 if args.coherence else 1):
+        raise ValueError(f"--frames must be at least {2 if args.coherence else 1}, got {frames}")
+    if args.coherence:
+        from .coherence import format_coherence, run_coherence
+
+        results = run_coherence(
+            args.models, size=args.size, frames=frames, steps=args.steps, motions=args.motions
+        )
+        print(format_coherence(results))
+        return 0
     from .bench import format_table, run_bench
 
-    if args.frames < 1:
-        raise ValueError(f"--frames must be at least 1, got {args.frames}")
-    results = run_bench(args.models, size=args.size, frames=args.frames)
+    results = run_bench(args.models, size=args.size, frames=frames)
     print(format_table(results))
     return 0
 

@@ -23,6 +23,7 @@ icosphere from 20k to 1.3M triangles and counts its outline's strokes and ink.
 
 from __future__ import annotations
 
+import itertools
 import os
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -241,10 +242,12 @@ def icosphere(subdivisions: int) -> Mesh:
 
 @dataclass(frozen=True)
 class TessellationResult:
-    """The outline of an icosphere of ``triangles`` at ``size``."""
+    """The outline of an icosphere of ``triangles`` at ``size``, by a renderer with
+    ``coherent`` on or off."""
 
     triangles: int
     size: tuple[int, int]
+    coherent: bool
     strokes: int
     length_px: float
 
@@ -253,19 +256,20 @@ def run_tessellation(
     subdivisions: Sequence[int] = (5, 6, 7, 8),
     sizes: Sequence[tuple[int, int]] = ((320, 180), (1280, 720), (1920, 1080)),
 ) -> list[TessellationResult]:
-    """Strokes and total stroke length of an icosphere's outline, from coarse to fine, with a
-    fresh renderer per image (so the first frame, which both modes draw alike)."""
+    """Strokes and total stroke length of an icosphere's outline, from coarse to fine, each
+    image by a fresh renderer, stateless and coherent."""
     results = []
     for k in subdivisions:
         scene = Scene()
         scene.add_mesh(icosphere(k))
-        for width, height in sizes:
-            renderer = Renderer(width, height)
+        for (width, height), coherent in itertools.product(sizes, (False, True)):
+            renderer = Renderer(width, height, coherent=coherent)
             frame = renderer.render_frame(scene, Camera.fit(scene, 30.0, 20.0, renderer.aspect))
             results.append(
                 TessellationResult(
                     20 * 4**k,
                     (width, height),
+                    coherent,
                     len(frame.strokes),
                     float(sum(s.length_px for s in frame.strokes)),
                 )
@@ -276,15 +280,19 @@ def run_tessellation(
 def format_tessellation(results: Sequence[TessellationResult]) -> str:
     """A plain-text table: strokes and ink length per mesh and size, and the length relative
     to the coarsest mesh at the same size."""
-    base = {}
+    base: dict[tuple[tuple[int, int], bool], float] = {}
     for r in results:
-        base.setdefault(r.size, r.length_px)
-    header = f"{'triangles':>9} {'size':>9} {'strokes':>7} {'length px':>10} {'vs first':>8}"
+        base.setdefault((r.size, r.coherent), r.length_px)
+    header = (
+        f"{'triangles':>9} {'size':>9} {'mode':<9} {'strokes':>7} {'length px':>10} {'vs first':>8}"
+    )
     lines = [header, "-" * len(header)]
     for r in results:
-        ratio = r.length_px / base[r.size] if base[r.size] > 0 else 0.0
+        first = base[(r.size, r.coherent)]
+        ratio = r.length_px / first if first > 0 else 0.0
+        mode = "coherent" if r.coherent else "stateless"
         lines.append(
-            f"{r.triangles:>9} {r.size[0]:>4}x{r.size[1]:<4} {r.strokes:>7} "
+            f"{r.triangles:>9} {r.size[0]:>4}x{r.size[1]:<4} {mode:<9} {r.strokes:>7} "
             f"{r.length_px:>10.1f} {ratio:>8.3f}"
         )
     return "\n".join(lines)
