@@ -49,8 +49,11 @@ test-python:
 
 bench: build
 	cargo bench -p ukiyoe-core --bench analysis
+	cargo bench -p ukiyoe-core --bench coherence
 	cargo run $(CARGO_FLAGS) -p ukiyoe-core --example bench_frame
 	$(VENV)/bin/ukiyoe bench
+	$(VENV)/bin/ukiyoe bench --coherence
+	$(VENV)/bin/ukiyoe bench --tessellation
 
 clean-venv:
 	rm -rf $(VENV)

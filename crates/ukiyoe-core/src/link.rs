@@ -697,6 +697,74 @@ enum End {
     Tail = 1,
 }
 
+/// The open polyline ends of a frame, found by (object, vertex) and by grid cell around a
+/// point; ends added after [`OpenEnds::sort`] are searched one by one (joins add few).
+struct OpenEnds {
+    cell_px: f32,
+    by_vertex: Vec<((usize, u32), usize, End)>,
+    by_cell: Vec<((i32, i32), usize, End, Vec2)>,
+    sorted: [usize; 2],
+}
+
+impl OpenEnds {
+    fn new(cell_px: f32) -> Self {
+        Self {
+            cell_px,
+            by_vertex: Vec::new(),
+            by_cell: Vec::new(),
+            sorted: [0, 0],
+        }
+    }
+
+    fn cell(&self, p: Vec2) -> (i32, i32) {
+        (
+            (p.x / self.cell_px).floor() as i32,
+            (p.y / self.cell_px).floor() as i32,
+        )
+    }
+
+    fn push(&mut self, vertex: (usize, u32), polyline: usize, end: End, point: Vec2) {
+        self.by_vertex.push((vertex, polyline, end));
+        self.by_cell.push((self.cell(point), polyline, end, point));
+    }
+
+    fn sort(&mut self) {
+        self.by_vertex
+            .sort_unstable_by_key(|e| (e.0, e.1, e.2 as u8));
+        self.by_cell.sort_unstable_by_key(|e| (e.0, e.1, e.2 as u8));
+        self.sorted = [self.by_vertex.len(), self.by_cell.len()];
+    }
+
+    /// The ends at `vertex`.
+    fn at(&self, vertex: (usize, u32)) -> impl Iterator<Item = (usize, End)> + '_ {
+        let sorted = &self.by_vertex[..self.sorted[0]];
+        let from = sorted.partition_point(|e| e.0 < vertex);
+        sorted[from..]
+            .iter()
+            .take_while(move |e| e.0 == vertex)
+            .chain(
+                self.by_vertex[self.sorted[0]..]
+                    .iter()
+                    .filter(move |e| e.0 == vertex),
+            )
+            .map(|e| (e.1, e.2))
+    }
+
+    /// The ends in the 3 × 3 cells around `point`.
+    fn near(&self, point: Vec2) -> impl Iterator<Item = (usize, End, Vec2)> + '_ {
+        let (cx, cy) = self.cell(point);
+        let sorted = &self.by_cell[..self.sorted[1]];
+        (cx - 1..=cx + 1)
+            .flat_map(move |x| (cy - 1..=cy + 1).map(move |y| (x, y)))
+            .flat_map(move |c| {
+                let from = sorted.partition_point(|e| e.0 < c);
+                sorted[from..].iter().take_while(move |e| e.0 == c)
+            })
+            .chain(self.by_cell[self.sorted[1]..].iter())
+            .map(|e| (e.1, e.2, e.3))
+    }
+}
+
 impl End {
     fn other(self) -> Self {
         match self {
@@ -734,24 +802,37 @@ impl Linker<'_> {
     /// the linker steps over lost edges), and again from the joined polyline's new end.
     fn join_ends(&mut self) {
         let mut alive = vec![true; self.out.len()];
-        let mut ends_at: std::collections::HashMap<(usize, u32), Vec<(usize, End)>> =
-            std::collections::HashMap::new();
+        // Open end points on a grid of the largest skip, so that ends with no other end near
+        // enough to join (nearly all) skip the search.
+        let reach = self
+            .objects
+            .iter()
+            .map(|o| o.params.max_skip_px)
+            .fold(1.0f32, f32::max);
+        let mut ends = OpenEnds::new(reach);
         for i in 0..self.out.len() {
             for end in [End::Head, End::Tail] {
                 if self.open[i][end as usize] {
-                    if let Some((v, _, _)) = self.end_of(i, end) {
-                        ends_at
-                            .entry((self.out_objects[i], v))
-                            .or_default()
-                            .push((i, end));
+                    if let Some((v, _, p)) = self.end_of(i, end) {
+                        ends.push((self.out_objects[i], v), i, end, p);
                     }
                 }
             }
         }
+        ends.sort();
         for i in 0..self.out.len() {
             for end in [End::Tail, End::Head] {
                 while alive[i] && self.open[i][end as usize] {
-                    let Some((j, other)) = self.partner(i, end, &alive, &ends_at) else {
+                    let Some((_, _, point)) = self.end_of(i, end) else {
+                        break;
+                    };
+                    let near = ends.near(point).any(|(j, e, q)| {
+                        j != i && alive[j] && self.open[j][e as usize] && q.distance(point) <= reach
+                    });
+                    if !near {
+                        break;
+                    }
+                    let Some((j, other)) = self.partner(i, end, &alive, &ends) else {
                         break;
                     };
                     let mut joined = std::mem::take(&mut self.out[j]);
@@ -774,11 +855,10 @@ impl Linker<'_> {
                         }
                     };
                     self.open[i][end as usize] = far;
-                    if let Some((v, _, _)) = self.end_of(i, end) {
-                        ends_at
-                            .entry((self.out_objects[i], v))
-                            .or_default()
-                            .push((i, end));
+                    if far {
+                        if let Some((v, _, p)) = self.end_of(i, end) {
+                            ends.push((self.out_objects[i], v), i, end, p);
+                        }
                     }
                 }
             }
@@ -796,7 +876,7 @@ impl Linker<'_> {
         i: usize,
         end: End,
         alive: &[bool],
-        ends_at: &std::collections::HashMap<(usize, u32), Vec<(usize, End)>>,
+        ends: &OpenEnds,
     ) -> Option<(usize, End)> {
         let object = self.out_objects[i];
         let o = self.objects[object];
@@ -810,14 +890,18 @@ impl Linker<'_> {
             self.stamp = 1;
         }
         let stamp = self.stamp;
-        let mut frontier = vec![vertex];
-        for _ in 0..o.params.depth.max(1) {
-            let mut next = Vec::new();
+        let mut frontier = std::mem::take(&mut self.frontier);
+        let mut next = std::mem::take(&mut self.next);
+        frontier.clear();
+        frontier.push(vertex);
+        let mut found = None;
+        'depth: for _ in 0..o.params.depth.max(1) {
+            next.clear();
             let mut k = 0;
             while k < frontier.len() {
                 let u = frontier[k];
                 k += 1;
-                for &(j, other) in ends_at.get(&(object, u)).into_iter().flatten() {
+                for (j, other) in ends.at((object, u)) {
                     if j == i || !alive[j] || !self.open[j][other as usize] {
                         continue;
                     }
@@ -828,7 +912,8 @@ impl Linker<'_> {
                     // Into the partner: against its outward direction.
                     if w == u && gap_ok && turn_below(out_dir, -self.direction(object, d), cos_max)
                     {
-                        return Some((j, other));
+                        found = Some((j, other));
+                        break 'depth;
                     }
                 }
                 for &x in o.graph.vertex_edges(u) {
@@ -860,9 +945,11 @@ impl Linker<'_> {
             if next.is_empty() {
                 break;
             }
-            frontier = next;
+            std::mem::swap(&mut frontier, &mut next);
         }
-        None
+        self.frontier = frontier;
+        self.next = next;
+        found
     }
 }
 

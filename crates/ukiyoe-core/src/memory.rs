@@ -14,7 +14,7 @@ use crate::lines::ObjectEdges;
 use crate::link::Polyline;
 use crate::params::LineParams;
 use crate::scene::{Object, Scene};
-use crate::strips::arc_lengths;
+use crate::strips::StrokePath;
 
 /// One chain of the previous frame.
 #[derive(Debug, Clone, PartialEq)]
@@ -173,6 +173,7 @@ impl ChainMemory {
         }
         let mut next = Vec::with_capacity(scene.objects.len());
         let mut next_id = self.next_id;
+        let mut path = StrokePath::default();
         // Polylines continuing a previous chain come in its order, new ones after them.
         let mut order: Vec<(usize, usize, usize)> = (0..polylines.len())
             .map(|i| (usize::MAX, usize::MAX, i))
@@ -206,7 +207,7 @@ impl ChainMemory {
                 .iter()
                 .map(|&i| {
                     let p = &polylines[i];
-                    let at = arc_lengths(&p.points, width);
+                    let at = path.arc_lengths(&p.points, width);
                     p.edge_spans
                         .iter()
                         .map(|&[s, _]| at.get(s as usize).copied().unwrap_or(0.0))

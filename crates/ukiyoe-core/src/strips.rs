@@ -150,53 +150,54 @@ pub fn build_strips(
     strips
 }
 
-/// The arc length (output pixels) at every point of `points` (output pixels) along the path
-/// the stroke pass draws for a stroke `width_px` wide: points merged away by
-/// [`merge_short_segments`] take the arc length of the kept point before them plus their
-/// distance from it, so every point has the coordinate the brush has there.
-pub fn arc_lengths(points: &[Vec2], width_px: f32) -> Vec<f32> {
-    let mut path = StrokePath::default();
-    path.build(points.iter().copied(), width_px);
-    path.input_arc
-}
-
-/// A polyline as the stroke pass draws it.
+/// A polyline as the stroke pass draws it, with buffers kept between polylines.
 #[derive(Debug, Default)]
-struct StrokePath {
+pub struct StrokePath {
     points: Vec<Vec2>,
     /// Arc length at each of `points`.
     along: Vec<f32>,
     /// Arc length at each input point.
     input_arc: Vec<f32>,
-    /// Per input point: the index in the deduplicated points it fell on.
-    dedup_of: Vec<usize>,
-    /// Per deduplicated point: whether it is kept after merging.
+    /// The finite, distinct input points, and per input point the one it fell on.
+    distinct: Vec<Vec2>,
+    distinct_of: Vec<usize>,
+    /// Per distinct point: whether it is kept after merging, and its arc length.
     kept: Vec<bool>,
+    distinct_arc: Vec<f32>,
 }
 
 impl StrokePath {
+    /// The arc length (output pixels) at every point of `points` (output pixels) along the
+    /// path the stroke pass draws for a stroke `width_px` wide: points merged away by
+    /// [`merge_short_segments`] take the arc length of the kept point before them plus their
+    /// distance from it, so every point has the coordinate the brush has there.
+    pub fn arc_lengths(&mut self, points: &[Vec2], width_px: f32) -> &[f32] {
+        self.build(points.iter().copied(), width_px);
+        &self.input_arc
+    }
+
     /// Finite, distinct points of `input`, short segments merged (`min_segment_px`, see
     /// [`merge_short_segments`]), with their arc lengths.
     fn build(&mut self, input: impl Iterator<Item = Vec2>, min_segment_px: f32) {
-        self.points.clear();
-        self.dedup_of.clear();
+        self.distinct.clear();
+        self.distinct_of.clear();
         for q in input {
             if q.is_finite()
                 && self
-                    .points
+                    .distinct
                     .last()
                     .is_none_or(|l| l.distance_squared(q) > SAME_POINT_PX * SAME_POINT_PX)
             {
-                self.points.push(q);
+                self.distinct.push(q);
             }
-            self.dedup_of.push(self.points.len().saturating_sub(1));
+            self.distinct_of.push(self.distinct.len().saturating_sub(1));
         }
-        merge_short_segments(&self.points, min_segment_px, &mut self.kept);
-        let all = std::mem::take(&mut self.points);
+        merge_short_segments(&self.distinct, min_segment_px, &mut self.kept);
+        self.points.clear();
         self.along.clear();
-        self.input_arc.clear();
-        // Arc length at every deduplicated point, merged ones placed after their kept point.
-        let mut dedup_arc = Vec::with_capacity(all.len());
+        self.distinct_arc.clear();
+        // Arc length at every distinct point, merged ones placed after their kept point.
+        let all = &self.distinct;
         let mut total = 0.0f32;
         let mut last_kept: Option<usize> = None;
         for (i, &q) in all.iter().enumerate() {
@@ -207,26 +208,28 @@ impl StrokePath {
                 last_kept = Some(i);
                 self.points.push(q);
                 self.along.push(total);
-                dedup_arc.push(total);
+                self.distinct_arc.push(total);
             } else {
                 let from = last_kept.map_or(0.0, |k| all[k].distance(q));
-                dedup_arc.push(total + from);
+                self.distinct_arc.push(total + from);
             }
         }
         // A merged point lies before the next kept one along the path.
         let mut next_kept = total;
         for i in (0..all.len()).rev() {
             if self.kept[i] {
-                next_kept = dedup_arc[i];
+                next_kept = self.distinct_arc[i];
             } else {
-                dedup_arc[i] = dedup_arc[i].min(next_kept);
+                self.distinct_arc[i] = self.distinct_arc[i].min(next_kept);
             }
         }
-        let first = dedup_arc.first().copied().unwrap_or(0.0);
+        let arcs = &self.distinct_arc;
+        let first = arcs.first().copied().unwrap_or(0.0);
+        self.input_arc.clear();
         self.input_arc.extend(
-            self.dedup_of
+            self.distinct_of
                 .iter()
-                .map(|&d| dedup_arc.get(d).copied().unwrap_or(first)),
+                .map(|&d| arcs.get(d).copied().unwrap_or(first)),
         );
     }
 }
