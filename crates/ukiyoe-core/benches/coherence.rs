@@ -8,6 +8,7 @@ mod models;
 mod raster;
 
 use std::hint::black_box;
+use std::time::Instant;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 
@@ -83,6 +84,41 @@ fn report(name: &str, step: f32, mode: &str, c: &Coherence) {
     );
 }
 
+/// Median analysis time of the orbit's frames without and with memory, each frame analysed in
+/// both modes back to back (so the machine's load falls on both alike), repeated.
+fn cost(name: &str, scene: &Scene, frames: &[OrbitFrame], output: PixelGrid) {
+    const ROUNDS: usize = 8;
+    let mut times = [Vec::new(), Vec::new()];
+    let mut memory = ChainMemory::default();
+    for _ in 0..ROUNDS {
+        for f in frames {
+            for (k, coherent) in [false, true].into_iter().enumerate() {
+                let start = Instant::now();
+                let memory = coherent.then_some(&mut memory);
+                let art = analyse(
+                    scene,
+                    &f.camera,
+                    &f.edges,
+                    &f.ids,
+                    output,
+                    memory,
+                    &mut Timings::default(),
+                );
+                black_box(art.expect("valid frame"));
+                times[k].push(start.elapsed().as_secs_f64() * 1e3);
+            }
+        }
+    }
+    let [stateless, coherent] = times.map(|mut t| {
+        t.sort_by(f64::total_cmp);
+        t[t.len() / 2]
+    });
+    eprintln!(
+        "{name:<8} analysis median {stateless:.3} ms stateless, {coherent:.3} ms coherent ({:+.0}%)",
+        100.0 * (coherent / stateless - 1.0)
+    );
+}
+
 fn bench_coherence(c: &mut Criterion) {
     let output = grid(1280, 720);
     let mut group = configured(c, "chain_memory_720p");
@@ -108,6 +144,12 @@ fn bench_coherence(c: &mut Criterion) {
                 &Coherence::of_sequence(&coherent, 3.0),
             );
         }
+        cost(
+            name,
+            &scene,
+            &orbit(&scene, STEPS_DEG[0], FRAMES, output),
+            output,
+        );
         // One frame's analysis, the coherent one continuing from its neighbour each time.
         let frames = orbit(&scene, STEPS_DEG[0], 2, output);
         for (mode, coherent) in [("stateless", false), ("coherent", true)] {

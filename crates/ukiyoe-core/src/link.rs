@@ -697,71 +697,36 @@ enum End {
     Tail = 1,
 }
 
-/// The open polyline ends of a frame, found by (object, vertex) and by grid cell around a
-/// point; ends added after [`OpenEnds::sort`] are searched one by one (joins add few).
+/// The open polyline ends of a frame by (object, vertex); ends added after
+/// [`OpenEnds::sort`] are searched one by one (joins add few).
 struct OpenEnds {
-    cell_px: f32,
-    by_vertex: Vec<((usize, u32), usize, End)>,
-    by_cell: Vec<((i32, i32), usize, End, Vec2)>,
-    sorted: [usize; 2],
+    ends: Vec<((usize, u32), usize, End)>,
+    sorted: usize,
 }
 
 impl OpenEnds {
-    fn new(cell_px: f32) -> Self {
-        Self {
-            cell_px,
-            by_vertex: Vec::new(),
-            by_cell: Vec::new(),
-            sorted: [0, 0],
-        }
-    }
-
-    fn cell(&self, p: Vec2) -> (i32, i32) {
-        (
-            (p.x / self.cell_px).floor() as i32,
-            (p.y / self.cell_px).floor() as i32,
-        )
-    }
-
-    fn push(&mut self, vertex: (usize, u32), polyline: usize, end: End, point: Vec2) {
-        self.by_vertex.push((vertex, polyline, end));
-        self.by_cell.push((self.cell(point), polyline, end, point));
+    fn push(&mut self, vertex: (usize, u32), polyline: usize, end: End) {
+        self.ends.push((vertex, polyline, end));
     }
 
     fn sort(&mut self) {
-        self.by_vertex
-            .sort_unstable_by_key(|e| (e.0, e.1, e.2 as u8));
-        self.by_cell.sort_unstable_by_key(|e| (e.0, e.1, e.2 as u8));
-        self.sorted = [self.by_vertex.len(), self.by_cell.len()];
+        self.ends.sort_unstable_by_key(|e| (e.0, e.1, e.2 as u8));
+        self.sorted = self.ends.len();
     }
 
     /// The ends at `vertex`.
     fn at(&self, vertex: (usize, u32)) -> impl Iterator<Item = (usize, End)> + '_ {
-        let sorted = &self.by_vertex[..self.sorted[0]];
+        let sorted = &self.ends[..self.sorted];
         let from = sorted.partition_point(|e| e.0 < vertex);
         sorted[from..]
             .iter()
             .take_while(move |e| e.0 == vertex)
             .chain(
-                self.by_vertex[self.sorted[0]..]
+                self.ends[self.sorted..]
                     .iter()
                     .filter(move |e| e.0 == vertex),
             )
             .map(|e| (e.1, e.2))
-    }
-
-    /// The ends in the 3 × 3 cells around `point`.
-    fn near(&self, point: Vec2) -> impl Iterator<Item = (usize, End, Vec2)> + '_ {
-        let (cx, cy) = self.cell(point);
-        let sorted = &self.by_cell[..self.sorted[1]];
-        (cx - 1..=cx + 1)
-            .flat_map(move |x| (cy - 1..=cy + 1).map(move |y| (x, y)))
-            .flat_map(move |c| {
-                let from = sorted.partition_point(|e| e.0 < c);
-                sorted[from..].iter().take_while(move |e| e.0 == c)
-            })
-            .chain(self.by_cell[self.sorted[1]..].iter())
-            .map(|e| (e.1, e.2, e.3))
     }
 }
 
@@ -802,19 +767,15 @@ impl Linker<'_> {
     /// the linker steps over lost edges), and again from the joined polyline's new end.
     fn join_ends(&mut self) {
         let mut alive = vec![true; self.out.len()];
-        // Open end points on a grid of the largest skip, so that ends with no other end near
-        // enough to join (nearly all) skip the search.
-        let reach = self
-            .objects
-            .iter()
-            .map(|o| o.params.max_skip_px)
-            .fold(1.0f32, f32::max);
-        let mut ends = OpenEnds::new(reach);
+        let mut ends = OpenEnds {
+            ends: Vec::new(),
+            sorted: 0,
+        };
         for i in 0..self.out.len() {
             for end in [End::Head, End::Tail] {
                 if self.open[i][end as usize] {
-                    if let Some((v, _, p)) = self.end_of(i, end) {
-                        ends.push((self.out_objects[i], v), i, end, p);
+                    if let Some((v, _, _)) = self.end_of(i, end) {
+                        ends.push((self.out_objects[i], v), i, end);
                     }
                 }
             }
@@ -823,15 +784,6 @@ impl Linker<'_> {
         for i in 0..self.out.len() {
             for end in [End::Tail, End::Head] {
                 while alive[i] && self.open[i][end as usize] {
-                    let Some((_, _, point)) = self.end_of(i, end) else {
-                        break;
-                    };
-                    let near = ends.near(point).any(|(j, e, q)| {
-                        j != i && alive[j] && self.open[j][e as usize] && q.distance(point) <= reach
-                    });
-                    if !near {
-                        break;
-                    }
                     let Some((j, other)) = self.partner(i, end, &alive, &ends) else {
                         break;
                     };
@@ -856,8 +808,8 @@ impl Linker<'_> {
                     };
                     self.open[i][end as usize] = far;
                     if far {
-                        if let Some((v, _, p)) = self.end_of(i, end) {
-                            ends.push((self.out_objects[i], v), i, end, p);
+                        if let Some((v, _, _)) = self.end_of(i, end) {
+                            ends.push((self.out_objects[i], v), i, end);
                         }
                     }
                 }
@@ -930,14 +882,11 @@ impl Linker<'_> {
                     }
                     let ends = o.graph.edges()[x as usize].v;
                     let far = if ends[0] == u { ends[1] } else { ends[0] };
-                    let sub_pixel = o.vertices.and_then(|v| Some((v.pixel(u)?, v.pixel(far)?)));
-                    match sub_pixel {
-                        Some((a, b))
-                            if a.distance(b) < SUB_PIXEL_PX
-                                && point.distance_squared(b) <= max_skip_sq =>
-                        {
-                            frontier.push(far)
-                        }
+                    // A partner's end must lie within the skip of this one: no need to look
+                    // farther.
+                    match o.vertices.and_then(|v| Some((v.pixel(u)?, v.pixel(far)?))) {
+                        Some((_, b)) if point.distance_squared(b) > max_skip_sq => {}
+                        Some((a, b)) if a.distance(b) < SUB_PIXEL_PX => frontier.push(far),
                         _ => next.push(far),
                     }
                 }
