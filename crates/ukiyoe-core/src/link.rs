@@ -836,6 +836,22 @@ impl Linker<'_> {
         let out_dir = self.direction(object, out_dir);
         let cos_max = o.params.max_angle_rad.cos();
         let max_skip_sq = o.params.max_skip_px * o.params.max_skip_px;
+        let turned_against = |k: usize| {
+            o.previous.is_some_and(|p| {
+                let line = &self.out[k];
+                let mut balance = 0i64;
+                for (&e, &reversed) in line.edges.iter().zip(&line.edge_reversed) {
+                    let was = e
+                        .checked_sub(o.id_offset + 1)
+                        .and_then(|x| p.travelled_reversed(x));
+                    if let Some(was) = was {
+                        // Turned round, the edge runs `!reversed`.
+                        balance += if was == !reversed { -1 } else { 1 };
+                    }
+                }
+                balance > 0
+            })
+        };
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
             self.visited.fill(0);
@@ -855,6 +871,11 @@ impl Linker<'_> {
                 k += 1;
                 for (j, other) in ends.at((object, u)) {
                     if j == i || !alive[j] || !self.open[j][other as usize] {
+                        continue;
+                    }
+                    // Meeting head to head or tail to tail, the partner is turned round: not
+                    // when that runs it against the way its edges ran in the previous frame.
+                    if (end == End::Tail) == (other == End::Tail) && turned_against(j) {
                         continue;
                     }
                     let Some((w, d, q)) = self.end_of(j, other) else {

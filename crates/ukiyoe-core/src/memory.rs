@@ -98,6 +98,12 @@ impl ObjectChains {
         })
     }
 
+    /// Whether the first chain holding local edge `edge` ran along it from its end 1.
+    pub fn travelled_reversed(&self, edge: u32) -> Option<bool> {
+        let (c, k) = self.places_of(edge).next()?;
+        Some(self.chains[c].reversed[k])
+    }
+
     /// Whether local edge `edge` was in one of the chains.
     pub fn remembers(&self, edge: u32) -> bool {
         self.places_of(edge).next().is_some()
@@ -197,7 +203,9 @@ impl ChainMemory {
             };
             if let Some(previous) = previous {
                 for (&i, &matched) in mine.iter().zip(&matches) {
-                    if matched.is_some_and(|c| runs_against(previous, c, &polylines[i], local)) {
+                    // A new stroke cut from an old chain runs its way too.
+                    let along = matched.or_else(|| most_shared(previous, &polylines[i], local));
+                    if along.is_some_and(|c| runs_against(previous, c, &polylines[i], local)) {
                         polylines[i].reverse();
                     }
                 }
@@ -320,6 +328,20 @@ pub fn ends_apart(a: [Vec2; 2], b: [Vec2; 2]) -> f32 {
     let along = a[0].distance(b[0]) + a[1].distance(b[1]);
     let against = a[0].distance(b[1]) + a[1].distance(b[0]);
     along.min(against)
+}
+
+/// The previous chain that shares the most edges with `p` (the earliest of equals).
+fn most_shared(previous: &ObjectChains, p: &Polyline, local: impl Fn(u32) -> u32) -> Option<usize> {
+    let mut chains: Vec<usize> = p
+        .edges
+        .iter()
+        .flat_map(|&e| previous.places_of(local(e)).map(|(c, _)| c))
+        .collect();
+    chains.sort_unstable();
+    chains
+        .chunk_by(|a, b| a == b)
+        .max_by(|a, b| a.len().cmp(&b.len()).then(b[0].cmp(&a[0])))
+        .map(|run| run[0])
 }
 
 /// Whether `p` runs along more of the edges it shares with previous chain `c` against their
