@@ -846,7 +846,7 @@ impl Linker<'_> {
                         .and_then(|x| p.travelled_reversed(x));
                     if let Some(was) = was {
                         // Turned round, the edge runs `!reversed`.
-                        balance += if was == !reversed { -1 } else { 1 };
+                        balance += if was != reversed { -1 } else { 1 };
                     }
                 }
                 balance > 0
