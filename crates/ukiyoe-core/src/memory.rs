@@ -2,11 +2,12 @@
 //! strokes hold together and hold still in motion (after Kalnins et al., "Coherent stylized
 //! silhouettes", 2003).
 //!
-//! The next frame's linker seeds its chains from these (same head edge, same direction) and
-//! prefers each edge's previous neighbours (see [`crate::link::link`]). After linking,
-//! [`ChainMemory::carry`] matches the new chains to the old ones by the edges they share: a
-//! matched chain keeps its stroke id, and its brush coordinate origin is chosen by a robust
-//! vote (the median) over the shared edges, so that they keep their place along the brush.
+//! The next frame's linker links these chains again first, keeping each remembered link while
+//! the paper's rules still allow it and leaving remembered edges to their own chain (see
+//! [`crate::link::link`]). After linking, [`ChainMemory::carry`] matches the new chains to the
+//! old ones by the edges they share: a matched chain keeps its stroke id and direction, and
+//! its brush coordinate origin is chosen by a robust vote (the median) over the shared edges,
+//! so that they keep their place along the brush.
 
 use glam::Vec2;
 
