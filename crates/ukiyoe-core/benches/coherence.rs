@@ -16,7 +16,7 @@ use models::{configured, framed, grid, load, orbit_camera};
 use ukiyoe_core::camera::PixelGrid;
 use ukiyoe_core::coherence::Coherence;
 use ukiyoe_core::frame::Timings;
-use ukiyoe_core::lines::{analyse, scene_important_edges, ObjectEdges};
+use ukiyoe_core::lines::{analyse, scene_important_edges, LineArt, ObjectEdges};
 use ukiyoe_core::link::Polyline;
 use ukiyoe_core::memory::ChainMemory;
 use ukiyoe_core::scan::IdImage;
@@ -31,6 +31,28 @@ struct OrbitFrame {
     camera: ukiyoe_core::camera::Camera,
     edges: Vec<ObjectEdges>,
     ids: IdImage,
+}
+
+impl OrbitFrame {
+    /// The frame's analysis, continuing from `memory` when given.
+    fn analyse(
+        &self,
+        scene: &Scene,
+        output: PixelGrid,
+        memory: Option<&mut ChainMemory>,
+    ) -> LineArt {
+        let mut timings = Timings::default();
+        analyse(
+            scene,
+            &self.camera,
+            &self.edges,
+            &self.ids,
+            output,
+            memory,
+            &mut timings,
+        )
+        .expect("valid frame")
+    }
 }
 
 fn orbit(scene: &Scene, step_deg: f32, frames: usize, output: PixelGrid) -> Vec<OrbitFrame> {
@@ -52,20 +74,7 @@ fn strokes(
 ) -> Vec<Vec<Polyline>> {
     frames
         .iter()
-        .map(|f| {
-            let memory = memory.as_deref_mut();
-            analyse(
-                scene,
-                &f.camera,
-                &f.edges,
-                &f.ids,
-                output,
-                memory,
-                &mut Timings::default(),
-            )
-            .expect("valid frame")
-            .polylines
-        })
+        .map(|f| f.analyse(scene, output, memory.as_deref_mut()).polylines)
         .collect()
 }
 
@@ -94,17 +103,7 @@ fn cost(name: &str, scene: &Scene, frames: &[OrbitFrame], output: PixelGrid) {
         for f in frames {
             for (k, coherent) in [false, true].into_iter().enumerate() {
                 let start = Instant::now();
-                let memory = coherent.then_some(&mut memory);
-                let art = analyse(
-                    scene,
-                    &f.camera,
-                    &f.edges,
-                    &f.ids,
-                    output,
-                    memory,
-                    &mut Timings::default(),
-                );
-                black_box(art.expect("valid frame"));
+                black_box(f.analyse(scene, output, coherent.then_some(&mut memory)));
                 times[k].push(start.elapsed().as_secs_f64() * 1e3);
             }
         }

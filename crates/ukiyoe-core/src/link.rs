@@ -419,6 +419,16 @@ impl<'a> Linker<'a> {
         }
     }
 
+    /// A fresh search stamp: edges marked with it were visited by this search.
+    fn new_stamp(&mut self) -> u32 {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.visited.fill(0);
+            self.stamp = 1;
+        }
+        self.stamp
+    }
+
     /// [`Linker::start`] for local edge `local` of object `object`.
     fn start_local(&mut self, object: usize, local: u32, reversed: Option<bool>) -> bool {
         match self.objects[object].id_offset.checked_add(local + 1) {
@@ -620,12 +630,7 @@ impl<'a> Linker<'a> {
         if o.params.depth == 0 || edge as usize >= edges.len() {
             return None;
         }
-        self.stamp = self.stamp.wrapping_add(1);
-        if self.stamp == 0 {
-            self.visited.fill(0);
-            self.stamp = 1;
-        }
-        let stamp = self.stamp;
+        let stamp = self.new_stamp();
         self.visited[edge as usize] = stamp;
         let cos_max = o.params.max_angle_rad.cos();
         let end = chain.end();
@@ -836,6 +841,7 @@ impl Linker<'_> {
         let out_dir = self.direction(object, out_dir);
         let cos_max = o.params.max_angle_rad.cos();
         let max_skip_sq = o.params.max_skip_px * o.params.max_skip_px;
+        let stamp = self.new_stamp();
         let turned_against = |k: usize| {
             o.previous.is_some_and(|p| {
                 let line = &self.out[k];
@@ -852,12 +858,6 @@ impl Linker<'_> {
                 balance > 0
             })
         };
-        self.stamp = self.stamp.wrapping_add(1);
-        if self.stamp == 0 {
-            self.visited.fill(0);
-            self.stamp = 1;
-        }
-        let stamp = self.stamp;
         let mut frontier = std::mem::take(&mut self.frontier);
         let mut next = std::mem::take(&mut self.next);
         frontier.clear();
