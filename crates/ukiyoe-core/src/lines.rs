@@ -194,10 +194,12 @@ pub fn scale_polylines(
     let scale = resolution_scale(reference, output);
     polylines
         .iter()
-        .map(|p| Polyline {
-            object: p.object,
-            points: p.points.iter().map(|&q| q * scale).collect(),
-            ..p.clone()
+        .map(|p| {
+            let mut scaled = p.clone();
+            for q in &mut scaled.points {
+                *q *= scale;
+            }
+            scaled
         })
         .collect()
 }
