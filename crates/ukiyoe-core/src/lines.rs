@@ -322,13 +322,27 @@ pub fn analyse(
         coherent.then_some(&*memory),
     );
     let mut polylines = scale_polylines(&reference_polylines, ids.grid(), output);
-    memory.carry(scene, edges, &mut polylines);
+    let vertices: Vec<VertexPixels> = scene
+        .objects
+        .iter()
+        .map(|o| VertexPixels {
+            positions: o.mesh.positions(),
+            projector: Projector::new(camera, o.transform, output),
+        })
+        .collect();
+    memory.carry(
+        scene,
+        edges,
+        &|o, v| vertices.get(o)?.pixel(v),
+        &mut polylines,
+    );
     timings.link = ms_since(start);
 
     let start = Instant::now();
     // Already in output pixels.
     let mut strips = line_strips(scene, &polylines, output, output);
     keep_drawn(&mut polylines, &mut strips);
+    memory.set_drawn(polylines.iter().map(|p| p.id));
     timings.strips = ms_since(start);
 
     Ok(LineArt { polylines, strips })

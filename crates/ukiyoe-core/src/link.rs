@@ -34,6 +34,10 @@ pub struct Polyline {
     pub arc_origin_px: f32,
     /// Per edge: the brush coordinate where its part begins (empty until assigned).
     pub edge_arc_px: Vec<f32>,
+    /// How much shorter than the minimum length it may be and still be drawn: the chain
+    /// memory lets a chain drawn last frame stay while it shrinks a little, so strokes near
+    /// the minimum do not flicker.
+    pub length_grace_px: f32,
 }
 
 impl Polyline {
@@ -120,7 +124,8 @@ pub struct VertexPixels<'a> {
 }
 
 impl VertexPixels<'_> {
-    fn pixel(&self, vertex: u32) -> Option<Vec2> {
+    /// Where `vertex` projects, if it is within the depth range.
+    pub fn pixel(&self, vertex: u32) -> Option<Vec2> {
         let p = *self.positions.get(vertex as usize)?;
         Some(self.projector.project_point(p)?.truncate())
     }

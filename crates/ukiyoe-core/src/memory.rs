@@ -7,7 +7,9 @@
 //! [`crate::link::link`]). After linking, [`ChainMemory::carry`] matches the new chains to the
 //! old ones by the edges they share: a matched chain keeps its stroke id and direction, and
 //! its brush coordinate origin is chosen by a robust vote (the median) over the shared edges,
-//! so that they keep their place along the brush.
+//! so that they keep their place along the brush. An end on the same edge as last frame stays
+//! where it was along the edge while the traced end is within [`END_HOLD_PX`] of it, and
+//! otherwise follows it at that distance.
 
 use glam::Vec2;
 
@@ -16,6 +18,27 @@ use crate::link::Polyline;
 use crate::params::LineParams;
 use crate::scene::{Object, Scene};
 use crate::strips::StrokePath;
+
+/// How far (output pixels along its edge) a stroke end may stay behind where it was traced.
+/// Where an occluding outline crosses an edge at a shallow angle, or an edge near the outline
+/// is now whole and now partly hidden in the id image, the end of its visible part moves by a
+/// few pixels from frame to frame, back and forth; the held end absorbs that and follows real
+/// motion smoothly, this far behind.
+pub const END_HOLD_PX: f32 = 2.0;
+
+/// The share of the minimum stroke length a chain drawn last frame may lose and still be
+/// drawn: strokes near the minimum would otherwise flicker as their length wavers.
+const LENGTH_GRACE: f32 = 0.5;
+
+/// Beyond this (output pixels along the edge) an end has moved for real (its visible part
+/// grew or shrank) and is taken as traced.
+const END_SNAP_PX: f32 = 8.0;
+
+/// Ends on edges shorter than this (output pixels) are not held.
+const MIN_EDGE_PX: f32 = 0.01;
+
+/// Where a mesh vertex of scene object `object` projects, in output pixels.
+pub type VertexPixelsOf<'a> = dyn Fn(usize, u32) -> Option<Vec2> + 'a;
 
 /// One chain of the previous frame.
 #[derive(Debug, Clone, PartialEq)]
@@ -32,6 +55,11 @@ pub struct RememberedChain {
     pub origin_px: f32,
     /// Per edge: the arc length (output pixels) from the first point to where its part began.
     pub arc_px: Vec<f32>,
+    /// Whether it was drawn (long enough).
+    pub drawn: bool,
+    /// Per end (first, last): where along its edge the end lay, as the fraction from the
+    /// edge's end 0 (`None` for a closed chain).
+    pub ends_along: [Option<f32>; 2],
 }
 
 /// One object's chains of the previous frame, with what they were made from.
@@ -164,8 +192,16 @@ impl ChainMemory {
     /// A new chain takes the id of the previous chain it shares the most edges with, the
     /// largest overlaps matched first, each previous chain once; ties go to the earlier
     /// chain. Its origin is the median, over the shared edges travelled the same way, of how
-    /// far the brush coordinate would otherwise move. Unmatched chains get new ids.
-    pub fn carry(&mut self, scene: &Scene, edges: &[ObjectEdges], polylines: &mut Vec<Polyline>) {
+    /// far the brush coordinate would otherwise move. Unmatched chains get new ids. A matched
+    /// chain's ends on the same edges as before are held (see [`END_HOLD_PX`]); `pixel_of` gives where each object's
+    /// vertices project, to place them along their edges.
+    pub fn carry(
+        &mut self,
+        scene: &Scene,
+        edges: &[ObjectEdges],
+        pixel_of: &VertexPixelsOf<'_>,
+        polylines: &mut Vec<Polyline>,
+    ) {
         let mut offsets = vec![None; scene.objects.len()];
         for e in edges {
             if let Some(slot) = offsets.get_mut(e.object as usize) {
@@ -202,12 +238,38 @@ impl ChainMemory {
                 ),
                 None => vec![None; mine.len()],
             };
+            let graph = object.mesh.edges();
+            let edge_pixels = |local_edge: u32| {
+                let edge = graph.edges().get(local_edge as usize)?;
+                Some([pixel_of(index, edge.v[0])?, pixel_of(index, edge.v[1])?])
+            };
             if let Some(previous) = previous {
                 for (&i, &matched) in mine.iter().zip(&matches) {
                     // A new stroke cut from an old chain runs its way too.
                     let along = matched.or_else(|| most_shared(previous, &polylines[i], local));
                     if along.is_some_and(|c| runs_against(previous, c, &polylines[i], local)) {
                         polylines[i].reverse();
+                    }
+                    if let Some(c) = matched {
+                        let old = &previous.chains[c];
+                        let p = &mut polylines[i];
+                        if old.drawn {
+                            p.length_grace_px = LENGTH_GRACE * object.lines.params.min_length_px;
+                        }
+                        for side in [End::First, End::Last] {
+                            let k = side.edge_index(p.edges.len());
+                            let (Some(&e), Some(held)) =
+                                (p.edges.get(k), old.ends_along[side as usize])
+                            else {
+                                continue;
+                            };
+                            let old_k = side.edge_index(old.edges.len());
+                            let same_end = old.edges.get(old_k) == Some(&local(e))
+                                && old.reversed.get(old_k) == p.edge_reversed.get(k);
+                            if let (true, Some(ab)) = (same_end, edge_pixels(local(e))) {
+                                hold_end(p, side, ab, held);
+                            }
+                        }
                     }
                 }
             }
@@ -249,6 +311,10 @@ impl ChainMemory {
                 p.arc_origin_px = origin;
                 p.edge_arc_px = arc.iter().map(|a| a + origin).collect();
                 let p = &polylines[i];
+                let ends_along = [End::First, End::Last].map(|side| {
+                    let &e = p.edges.get(side.edge_index(p.edges.len()))?;
+                    end_along(p, side, edge_pixels(local(e))?)
+                });
                 remembered.push(RememberedChain {
                     id,
                     edges: p.edges.iter().map(|&e| local(e)).collect(),
@@ -256,6 +322,8 @@ impl ChainMemory {
                     ends: path_ends(p),
                     origin_px: origin,
                     arc_px: arc,
+                    drawn: false,
+                    ends_along,
                 });
             }
             next.push(Some(ObjectChains::new(
@@ -269,6 +337,100 @@ impl ChainMemory {
         order.sort_unstable();
         let mut taken: Vec<Option<Polyline>> = polylines.drain(..).map(Some).collect();
         polylines.extend(order.into_iter().filter_map(|(_, _, i)| taken[i].take()));
+    }
+}
+
+impl ChainMemory {
+    /// Notes which of this frame's chains were drawn (by stroke id), after the strips.
+    pub fn set_drawn(&mut self, ids: impl IntoIterator<Item = u64>) {
+        let mut ids: Vec<u64> = ids.into_iter().collect();
+        ids.sort_unstable();
+        for chain in self
+            .objects
+            .iter_mut()
+            .flatten()
+            .flat_map(|o| &mut o.chains)
+        {
+            chain.drawn = ids.binary_search(&chain.id).is_ok();
+        }
+    }
+}
+
+/// A polyline's first or last end.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum End {
+    First = 0,
+    Last = 1,
+}
+
+impl End {
+    /// The index of the edge at this end, of `count` edges.
+    fn edge_index(self, count: usize) -> usize {
+        match self {
+            End::First => 0,
+            End::Last => count.saturating_sub(1),
+        }
+    }
+}
+
+/// The end's point and the point where its edge's part of the path ends on the inside, by
+/// index in `p.points`.
+fn end_and_inner(p: &Polyline, side: End) -> Option<(usize, usize)> {
+    let span = p.edge_spans.get(side.edge_index(p.edges.len()))?;
+    let (end, inner) = match side {
+        End::First => (span[0], span[1]),
+        End::Last => (span[1], span[0]),
+    };
+    Some((end as usize, inner as usize)).filter(|&(e, i)| e != i && e.max(i) < p.points.len())
+}
+
+/// Fraction along edge `a`→`b` (pixels) of `q`'s projection onto it.
+fn fraction_along([a, b]: [Vec2; 2], q: Vec2) -> f32 {
+    let d = b - a;
+    (q - a).dot(d) / d.length_squared()
+}
+
+/// Where along its edge (projected to `ab`) the `side` end of `p` lies, as the fraction from
+/// the edge's end 0; `None` for a closed path or an edge shorter than [`MIN_EDGE_PX`].
+fn end_along(p: &Polyline, side: End, ab: [Vec2; 2]) -> Option<f32> {
+    let (end, _) = end_and_inner(p, side)?;
+    let closed = p.points.first() == p.points.last();
+    let t = fraction_along(ab, p.points[end]);
+    (!closed && ab[0].distance(ab[1]) > MIN_EDGE_PX && t.is_finite()).then_some(t)
+}
+
+/// Moves the `side` end of `p` (on an edge projected to `ab`) to where it was last frame
+/// (`held`, fraction along the edge) while the traced end is within [`END_HOLD_PX`] of it,
+/// else to that distance behind the traced end; it stays between the edge's outer vertex and
+/// a pixel short of the path's next point. An end that moved more than [`END_SNAP_PX`] stays.
+fn hold_end(p: &mut Polyline, side: End, ab: [Vec2; 2], held: f32) {
+    let Some(traced) = end_along(p, side, ab) else {
+        return;
+    };
+    let Some((end, inner)) = end_and_inner(p, side) else {
+        return;
+    };
+    let length = ab[0].distance(ab[1]);
+    let (now, before) = (traced * length, held * length);
+    let moved = now - before;
+    if moved.abs() > END_SNAP_PX {
+        return;
+    }
+    let wanted = if moved.abs() <= END_HOLD_PX {
+        before
+    } else {
+        now - END_HOLD_PX.copysign(moved)
+    };
+    let inner_at = fraction_along(ab, p.points[inner]) * length;
+    let (low, high) = if inner_at > now {
+        (0.0, inner_at - 1.0)
+    } else {
+        (inner_at + 1.0, length)
+    };
+    if low <= high && wanted.is_finite() {
+        // Along the edge only, so an end that did not move stays exactly where it was traced.
+        let shift = wanted.clamp(low, high) - now;
+        p.points[end] += (ab[1] - ab[0]) * (shift / length);
     }
 }
 
@@ -428,6 +590,21 @@ mod tests {
         }]
     }
 
+    /// Vertices projected by dropping z: mesh units are pixels.
+    fn flat(scene: &Scene) -> impl Fn(usize, u32) -> Option<Vec2> + '_ {
+        |o, v| {
+            Some(
+                scene
+                    .objects
+                    .get(o)?
+                    .mesh
+                    .positions()
+                    .get(v as usize)?
+                    .truncate(),
+            )
+        }
+    }
+
     /// A polyline over global edge ids `ids`, 10 px per edge from `x0`.
     fn line(x0: f32, ids: &[u32]) -> Polyline {
         Polyline {
@@ -447,12 +624,12 @@ mod tests {
         let scene = scene();
         let mut memory = ChainMemory::default();
         let mut first = vec![line(20.0, &[3, 4, 5])];
-        memory.carry(&scene, &edges(), &mut first);
+        memory.carry(&scene, &edges(), &flat(&scene), &mut first);
         assert_eq!((first[0].id, first[0].arc_origin_px), (1, 0.0));
         assert_eq!(first[0].edge_arc_px, vec![0.0, 10.0, 20.0]);
         // One more edge in front: the old edges keep their coordinates.
         let mut second = vec![line(10.0, &[2, 3, 4, 5])];
-        memory.carry(&scene, &edges(), &mut second);
+        memory.carry(&scene, &edges(), &flat(&scene), &mut second);
         assert_eq!(second[0].id, 1);
         assert_eq!(second[0].arc_origin_px, -10.0);
         assert_eq!(second[0].edge_arc_px, vec![-10.0, 0.0, 10.0, 20.0]);
@@ -469,9 +646,9 @@ mod tests {
         let scene = scene();
         let mut memory = ChainMemory::default();
         let mut first = vec![line(0.0, &[1, 2, 3, 4, 5])];
-        memory.carry(&scene, &edges(), &mut first);
+        memory.carry(&scene, &edges(), &flat(&scene), &mut first);
         let mut second = vec![line(0.0, &[1]), line(10.0, &[2, 3, 4, 5])];
-        memory.carry(&scene, &edges(), &mut second);
+        memory.carry(&scene, &edges(), &flat(&scene), &mut second);
         // The continuing chain comes first, in the old chain's place.
         assert_eq!(
             (second[0].edges.len(), second[0].id, second[1].id),
@@ -484,7 +661,12 @@ mod tests {
     fn a_changed_mesh_or_line_style_starts_afresh() {
         let mut scene = scene();
         let mut memory = ChainMemory::default();
-        memory.carry(&scene, &edges(), &mut vec![line(0.0, &[1, 2])]);
+        memory.carry(
+            &scene,
+            &edges(),
+            &flat(&scene),
+            &mut vec![line(0.0, &[1, 2])],
+        );
         assert!(memory.previous(0, &scene.objects[0]).is_some());
         scene.objects[0].lines.params.link_depth = 1;
         assert!(memory.previous(0, &scene.objects[0]).is_none());
@@ -494,7 +676,61 @@ mod tests {
         memory.clear();
         assert!(memory.is_empty());
         let mut again = vec![line(0.0, &[1, 2])];
-        memory.carry(&scene, &edges(), &mut again);
+        memory.carry(&scene, &edges(), &flat(&scene), &mut again);
         assert_eq!(again[0].id, 1);
+    }
+
+    /// Global id of the edge between vertices `a` and `b` of the test scene.
+    fn edge_between(scene: &Scene, a: u32, b: u32) -> u32 {
+        let graph = scene.objects[0].mesh.edges();
+        let local = graph.edges().iter().position(|e| e.v == [a, b]).unwrap();
+        local as u32 + 1
+    }
+
+    #[test]
+    fn an_end_that_wavers_along_its_edge_holds_still_and_follows_real_motion() {
+        let scene = scene();
+        let ids = [edge_between(&scene, 1, 2), edge_between(&scene, 2, 3)];
+        let mut memory = ChainMemory::default();
+        let end_after = |traced: f32, memory: &mut ChainMemory| {
+            let mut p = vec![line(0.0, &ids)];
+            p[0].points = vec![
+                Vec2::new(traced, 0.0),
+                Vec2::new(20.0, 0.0),
+                Vec2::new(30.0, 0.0),
+            ];
+            memory.carry(&scene, &edges(), &flat(&scene), &mut p);
+            p[0].points[0].x
+        };
+        assert_eq!(end_after(13.0, &mut memory), 13.0);
+        // Within the hold: stays.
+        assert_eq!(end_after(14.5, &mut memory), 13.0);
+        assert_eq!(end_after(11.5, &mut memory), 13.0);
+        // Further: follows, the hold behind.
+        assert_eq!(end_after(17.0, &mut memory), 17.0 - END_HOLD_PX);
+        assert_eq!(end_after(10.5, &mut memory), 10.5 + END_HOLD_PX);
+        // Moved for real: taken as traced.
+        memory.clear();
+        assert_eq!(end_after(19.0, &mut memory), 19.0);
+        assert_eq!(end_after(10.5, &mut memory), 10.5);
+    }
+
+    #[test]
+    fn a_chain_drawn_last_frame_may_shrink_a_little_below_the_minimum_length() {
+        let scene = scene();
+        let mut memory = ChainMemory::default();
+        let mut first = vec![line(0.0, &[1, 2])];
+        memory.carry(&scene, &edges(), &flat(&scene), &mut first);
+        assert_eq!(first[0].length_grace_px, 0.0);
+        memory.set_drawn([first[0].id]);
+        let mut second = vec![line(0.0, &[1, 2])];
+        memory.carry(&scene, &edges(), &flat(&scene), &mut second);
+        let min_length = scene.objects[0].lines.params.min_length_px;
+        assert_eq!(second[0].length_grace_px, LENGTH_GRACE * min_length);
+        // Not drawn in the frame before: no grace.
+        memory.set_drawn([]);
+        let mut third = vec![line(0.0, &[1, 2])];
+        memory.carry(&scene, &edges(), &flat(&scene), &mut third);
+        assert_eq!(third[0].length_grace_px, 0.0);
     }
 }
