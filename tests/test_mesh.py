@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import ukiyoe as ue
@@ -102,3 +104,63 @@ def test_native_mesh_checks_shape_and_contiguity() -> None:
         native(np.zeros((3, 6), dtype=np.float32)[:, ::2], np.array([[0, 1, 2]], np.uint32))
     with pytest.raises(TypeError):
         native(positions.astype(np.float64), np.array([[0, 1, 2]], np.uint32))
+
+
+def _strokes_and_edges(mesh: ue.Mesh, size: tuple[int, int] = (160, 120)) -> tuple[int, int]:
+    scene = ue.Scene()
+    scene.add_mesh(mesh)
+    renderer = ue.Renderer(*size)
+    camera = ue.Camera.fit(scene, 30, 20, renderer.aspect)
+    frame = renderer.render_frame(scene, camera)
+    (edges,) = scene.important_edges(camera)
+    return len(frame.strokes), len(edges.ids)
+
+
+def test_duplicate_and_flipped_faces_are_repaired_on_load(gpu: ue.AdapterInfo) -> None:
+    positions, faces = cube_arrays()
+    clean = ue.Mesh(positions, faces)
+    # A third of the faces again, one in another vertex order and one wound the other way.
+    doubled = np.concatenate([faces, faces[::3], np.roll(faces[:1], 1, axis=1), faces[1:2, ::-1]])
+    duplicated = ue.Mesh(positions, doubled)
+    assert duplicated.duplicate_faces == len(doubled) - len(faces)
+    assert duplicated.triangle_count == clean.triangle_count
+    flipped = faces.copy()
+    flipped[::2] = flipped[::2, ::-1]
+    mixed = ue.Mesh(positions, flipped)
+    assert mixed.flipped_faces == len(faces) // 2
+    assert np.allclose(mixed.face_normals, clean.face_normals)
+    inside_out = ue.Mesh(positions, faces[:, ::-1])
+    assert inside_out.flipped_faces == len(faces)
+    assert np.allclose(inside_out.face_normals, clean.face_normals)
+    assert "duplicate_faces=" in repr(duplicated) and "flipped_faces=" in repr(mixed)
+    drawn = _strokes_and_edges(clean)
+    for repaired in (duplicated, mixed, inside_out):
+        assert repaired.non_orientable_parts == 0
+        assert _strokes_and_edges(repaired) == drawn
+
+
+def test_a_moebius_strip_draws_its_outline_only() -> None:
+    # A strip of 12 quads round a circle with a half twist: one boundary loop, no creases at
+    # the seam where the winding cannot agree.
+    n = 12
+    points = []
+    for k in range(n):
+        a = 2 * np.pi * k / n
+        twist = a / 2
+        for side in (-0.3, 0.3):
+            r = 1 + side * np.cos(twist)
+            points.append([r * np.cos(a), r * np.sin(a), side * np.sin(twist)])
+    faces = []
+    for k in range(n):
+        a, b = 2 * k, 2 * k + 1
+        c, d = (2 * (k + 1), 2 * (k + 1) + 1) if k + 1 < n else (1, 0)
+        faces += [[a, b, c], [b, d, c]]
+    strip = ue.Mesh(np.array(points), np.array(faces))
+    assert strip.non_orientable_parts == 1
+    scene = ue.Scene()
+    (obj,) = scene.add_mesh(strip)
+    obj.lines = dataclasses.replace(obj.lines, silhouettes=False)
+    (edges,) = scene.important_edges(ue.Camera.fit(scene, 30, 20, 4 / 3))
+    kinds = edges.kinds.tolist()
+    # The boundary (2n edges) and nothing across the seam or the smooth twist.
+    assert len(kinds) == 2 * n

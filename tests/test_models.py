@@ -26,7 +26,8 @@ def test_model_loads(name: str) -> None:
     triangles, parts = MODELS[name]
     loaded = ue.load_meshes(get_model(name))
     assert len(loaded) == parts
-    assert sum(m.triangle_count + m.dropped_degenerate for m, _, _ in loaded) == triangles
+    kept = sum(m.triangle_count + m.dropped_degenerate + m.duplicate_faces for m, _, _ in loaded)
+    assert kept == triangles
     for mesh, transform, _ in loaded:
         assert np.isfinite(mesh.positions).all() and mesh.radius > 0
         assert transform.shape == (4, 4)

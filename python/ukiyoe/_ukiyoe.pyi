@@ -95,8 +95,8 @@ class Mesh:
     """A welded, validated triangle mesh with its edge graph (immutable).
 
     Built from ``positions`` ``(n, 3) float32`` and ``faces`` ``(m, 3) uint32``, both
-    C-contiguous. Vertices at the same position are welded; degenerate triangles are dropped
-    and counted.
+    C-contiguous. Vertices at the same position are welded; degenerate and repeated triangles
+    are dropped and windings made consistent, each counted.
     """
 
     def __new__(cls, positions: npt.NDArray[np.float32], faces: npt.NDArray[np.uint32]) -> Mesh: ...
@@ -115,6 +115,15 @@ class Mesh:
     @property
     def dropped_degenerate(self) -> int:
         """Number of input triangles dropped as degenerate."""
+    @property
+    def duplicate_faces(self) -> int:
+        """Number of triangles dropped because an earlier one has the same vertices."""
+    @property
+    def flipped_faces(self) -> int:
+        """Number of triangles turned round to wind like their neighbours."""
+    @property
+    def non_orientable_parts(self) -> int:
+        """Number of connected parts that no winding makes consistent (Möbius strips)."""
     @property
     def centre(self) -> list[float]:
         """Centre of the bounding box, in object units."""

@@ -90,8 +90,10 @@ class Mesh:
     ``positions`` is ``(n, 3)`` float (float32 or float64), ``faces`` is ``(m, 3)`` int indices
     into it. Vertices at exactly the same position are welded (so UV seams do not become
     boundaries); degenerate triangles are dropped and counted in :attr:`dropped_degenerate`.
-    ValueError for wrong shapes or dtypes, non-finite coordinates, indices out of range and
-    meshes with nothing left to draw.
+    Meshes as they come from the internet are repaired: repeated faces are dropped
+    (:attr:`duplicate_faces`) and windings made consistent (:attr:`flipped_faces`,
+    :attr:`non_orientable_parts`). ValueError for wrong shapes or dtypes, non-finite
+    coordinates, indices out of range and meshes with nothing left to draw.
     """
 
     def __init__(self, positions: Any, faces: Any) -> None:
@@ -150,6 +152,25 @@ class Mesh:
         return self._native.dropped_degenerate
 
     @property
+    def duplicate_faces(self) -> int:
+        """Number of input triangles dropped because an earlier one has the same three
+        vertices (in any order or winding): doubled faces would draw as boundaries."""
+        return self._native.duplicate_faces
+
+    @property
+    def flipped_faces(self) -> int:
+        """Number of triangles turned round so that each connected part winds one way (the
+        way most of its faces did; closed parts counter-clockwise from outside): a flipped
+        face would make its edges silhouettes and creases."""
+        return self._native.flipped_faces
+
+    @property
+    def non_orientable_parts(self) -> int:
+        """Number of connected parts with no consistent winding (a Möbius strip); they still
+        draw their true outline."""
+        return self._native.non_orientable_parts
+
+    @property
     def centre(self) -> np.ndarray:
         """Centre of the bounding box, ``(3,) float32``, object units."""
         return _readonly(np.array(self._native.centre, dtype=np.float32))
@@ -175,9 +196,14 @@ class Mesh:
         return _readonly(self._native.face_normals())
 
     def __repr__(self) -> str:
+        repairs = "".join(
+            f", {name}={count}"
+            for name in ("dropped_degenerate", "duplicate_faces", "flipped_faces")
+            if (count := getattr(self, name))
+        )
         return (
             f"Mesh(vertices={self.vertex_count}, triangles={self.triangle_count}, "
-            f"edges={self.edge_count})"
+            f"edges={self.edge_count}{repairs})"
         )
 
 

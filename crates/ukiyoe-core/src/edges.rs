@@ -11,6 +11,10 @@ pub struct Edge {
     pub faces: [u32; 2],
     /// How many faces share this edge. Anything but 2 makes it a boundary.
     pub face_count: u32,
+    /// Whether its first two faces run it in opposite directions, as neighbours wound alike
+    /// do. Only across a seam of a non-orientable surface (see [`crate::repair`]) do they
+    /// not: there one face's normal is turned round before the two are compared.
+    pub wound_alike: bool,
 }
 
 impl Edge {
@@ -40,27 +44,34 @@ pub struct EdgeGraph {
 impl EdgeGraph {
     /// Builds the graph of `triangles` over `vertex_count` vertices.
     pub fn build(triangles: &[[u32; 3]], vertex_count: usize) -> Self {
-        let mut half: Vec<(u32, u32, u32)> = Vec::with_capacity(triangles.len() * 3);
+        // (low vertex, high vertex, face, whether the face runs it from low to high).
+        let mut half: Vec<(u32, u32, u32, bool)> = Vec::with_capacity(triangles.len() * 3);
         for (f, t) in triangles.iter().enumerate() {
             for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
-                half.push((a.min(b), a.max(b), f as u32));
+                half.push((a.min(b), a.max(b), f as u32, a < b));
             }
         }
         half.sort_unstable();
         let mut edges: Vec<Edge> = Vec::with_capacity(half.len() / 2 + 1);
-        for (a, b, f) in half {
+        let mut first_forward = false;
+        for (a, b, f, forward) in half {
             match edges.last_mut() {
                 Some(e) if e.v == [a, b] => {
                     if e.face_count == 1 {
                         e.faces[1] = f;
+                        e.wound_alike = forward != first_forward;
                     }
                     e.face_count += 1;
                 }
-                _ => edges.push(Edge {
-                    v: [a, b],
-                    faces: [f, NO_FACE],
-                    face_count: 1,
-                }),
+                _ => {
+                    first_forward = forward;
+                    edges.push(Edge {
+                        v: [a, b],
+                        faces: [f, NO_FACE],
+                        face_count: 1,
+                        wound_alike: true,
+                    })
+                }
             }
         }
 

@@ -64,10 +64,12 @@ pub fn important_edges(mesh: &Mesh, params: &LineParams, viewer: Viewer) -> Impo
             }
         } else {
             let [f0, f1] = e.faces.map(|f| f as usize);
-            if kinds.creases && normals[f0].dot(normals[f1]) <= crease_cos {
+            // Across a non-orientable seam one normal points the other way.
+            let turn = if e.wound_alike { 1.0 } else { -1.0 };
+            if kinds.creases && turn * normals[f0].dot(normals[f1]) <= crease_cos {
                 flags |= kind::CREASE;
             }
-            if kinds.silhouettes && facing[f0] * facing[f1] <= 0.0 {
+            if kinds.silhouettes && turn * facing[f0] * facing[f1] <= 0.0 {
                 flags |= kind::SILHOUETTE;
             }
         }

@@ -1,5 +1,5 @@
 //! ukiyoe-core: ukiyo-e woodblock-print rendering of triangle meshes, after Brown &
-//! Arandjelović (2020). Modules follow the pipeline: mesh → important edges → reference →
+//! Arandjelović (2020). Modules follow the pipeline: mesh (with its repair) → important edges → reference →
 //! scan → trace → link → chain memory → strips → passes.
 
 pub mod camera;
@@ -15,6 +15,7 @@ pub mod mesh;
 pub mod params;
 #[cfg(feature = "render")]
 pub mod render;
+pub mod repair;
 pub mod scan;
 pub mod scene;
 pub mod strips;

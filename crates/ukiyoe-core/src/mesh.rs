@@ -1,4 +1,5 @@
-//! Triangle meshes: validation, welding by exact position, degenerate-triangle removal, face normals.
+//! Triangle meshes: validation, welding by exact position, degenerate-triangle removal, repair
+//! (duplicate faces, winding; see [`crate::repair`]), face normals.
 
 use std::collections::HashMap;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -7,6 +8,7 @@ use glam::Vec3;
 
 use crate::edges::EdgeGraph;
 use crate::error::{Error, Result};
+use crate::repair::{self, Repairs};
 
 static NEXT_MESH_ID: AtomicU64 = AtomicU64::new(1);
 
@@ -20,6 +22,7 @@ pub struct Mesh {
     face_normals: Vec<Vec3>,
     edges: EdgeGraph,
     dropped_degenerate: usize,
+    repairs: Repairs,
     centre: Vec3,
     radius: f32,
 }
@@ -29,7 +32,8 @@ impl Mesh {
     ///
     /// Vertices at exactly the same position are welded, so UV seams and split normals in a
     /// file do not become false boundaries. Triangles that repeat a (welded) vertex or have
-    /// zero area are dropped and counted in [`Mesh::dropped_degenerate`].
+    /// zero area are dropped and counted in [`Mesh::dropped_degenerate`]. Repeated faces are
+    /// dropped and windings made consistent, counted in [`Mesh::repairs`].
     pub fn new(positions: &[[f32; 3]], triangles: &[[u32; 3]]) -> Result<Self> {
         if positions.is_empty() {
             return Err(Error::mesh("no vertices"));
@@ -59,21 +63,20 @@ impl Mesh {
         }
 
         let (welded, remap) = weld(positions);
+        let normal_of = |t: [u32; 3]| {
+            let [a, b, c] = t.map(|v| welded[v as usize]);
+            (b - a).cross(c - a)
+        };
         let mut kept = Vec::with_capacity(triangles.len());
-        let mut normals = Vec::with_capacity(triangles.len());
         for tri in triangles {
             let t = tri.map(|v| remap[v as usize]);
             if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
                 continue;
             }
-            let [a, b, c] = t.map(|v| welded[v as usize]);
-            let n = (b - a).cross(c - a);
-            let len = n.length();
-            if !(len > 0.0 && len.is_finite()) {
-                continue;
+            let len = normal_of(t).length();
+            if len > 0.0 && len.is_finite() {
+                kept.push(t);
             }
-            kept.push(t);
-            normals.push(n / len);
         }
         if kept.is_empty() {
             return Err(Error::mesh(format!(
@@ -81,6 +84,14 @@ impl Mesh {
                 triangles.len()
             )));
         }
+        let dropped_degenerate = triangles.len() - kept.len();
+        let duplicate_faces = repair::drop_duplicate_faces(&mut kept);
+        let mut edges = EdgeGraph::build(&kept, welded.len());
+        let (flipped_faces, non_orientable_parts) = repair::orient(&welded, &mut kept, &edges);
+        if flipped_faces > 0 {
+            edges = EdgeGraph::build(&kept, welded.len());
+        }
+        let normals = kept.iter().map(|&t| normal_of(t).normalize()).collect();
 
         let (min, max) = welded.iter().fold(
             (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
@@ -91,10 +102,14 @@ impl Mesh {
             .iter()
             .map(|p| p.distance(centre))
             .fold(0.0f32, f32::max);
-        let edges = EdgeGraph::build(&kept, welded.len());
         Ok(Self {
             id: NEXT_MESH_ID.fetch_add(1, Ordering::Relaxed),
-            dropped_degenerate: triangles.len() - kept.len(),
+            dropped_degenerate,
+            repairs: Repairs {
+                duplicate_faces,
+                flipped_faces,
+                non_orientable_parts,
+            },
             positions: welded,
             triangles: kept,
             face_normals: normals,
@@ -127,6 +142,10 @@ impl Mesh {
     /// How many input triangles were dropped as degenerate.
     pub fn dropped_degenerate(&self) -> usize {
         self.dropped_degenerate
+    }
+    /// What loading repaired: repeated faces dropped, windings turned.
+    pub fn repairs(&self) -> Repairs {
+        self.repairs
     }
     /// Centre of the bounding box.
     pub fn centre(&self) -> Vec3 {

@@ -81,6 +81,24 @@ impl PyMesh {
         self.mesh.dropped_degenerate()
     }
 
+    /// Number of triangles dropped because an earlier one has the same vertices.
+    #[getter]
+    fn duplicate_faces(&self) -> usize {
+        self.mesh.repairs().duplicate_faces
+    }
+
+    /// Number of triangles turned round to wind like their neighbours.
+    #[getter]
+    fn flipped_faces(&self) -> usize {
+        self.mesh.repairs().flipped_faces
+    }
+
+    /// Number of connected parts that no winding makes consistent (Möbius strips).
+    #[getter]
+    fn non_orientable_parts(&self) -> usize {
+        self.mesh.repairs().non_orientable_parts
+    }
+
     /// Centre of the bounding box, in object units.
     #[getter]
     fn centre(&self) -> [f32; 3] {

@@ -84,38 +84,16 @@ fn upload(device: &wgpu::Device, mesh: &Arc<Mesh>) -> GpuMesh {
     }
 }
 
-/// For a closed mesh whose faces all wind the same way, the side facing inwards (back faces
-/// when the winding is counter-clockwise from outside, as its signed volume tells), which no
-/// view from outside can see. `None` for open, non-manifold or inconsistently wound meshes,
-/// which are drawn two-sided.
+/// For a closed mesh, the back faces, which no view from outside can see: loading winds every
+/// closed part counter-clockwise seen from outside (see [`crate::repair::orient`]). `None` for
+/// open, non-manifold or non-orientable meshes, which are drawn two-sided.
 pub(crate) fn hidden_faces(mesh: &Mesh) -> Cull {
-    let triangles = mesh.triangles();
-    // Whether triangle `f` runs along its edge from `a` to `b`.
-    let runs = |f: u32, a: u32, b: u32| {
-        let t = triangles[f as usize];
-        (0..3).any(|k| t[k] == a && t[(k + 1) % 3] == b)
-    };
-    let consistent = mesh.edges().edges().iter().all(|e| {
-        let [a, b] = e.v;
-        e.face_count == 2 && runs(e.faces[0], a, b) != runs(e.faces[1], a, b)
-    });
-    if !consistent {
-        return None;
-    }
-    let p = mesh.positions();
-    let centre = mesh.centre();
-    let volume: f32 = triangles
+    let closed = mesh
+        .edges()
+        .edges()
         .iter()
-        .map(|t| {
-            let [a, b, c] = t.map(|v| p[v as usize] - centre);
-            a.dot(b.cross(c))
-        })
-        .sum();
-    match volume.partial_cmp(&0.0) {
-        Some(std::cmp::Ordering::Greater) => Some(wgpu::Face::Back),
-        Some(std::cmp::Ordering::Less) => Some(wgpu::Face::Front),
-        _ => None,
-    }
+        .all(|e| e.face_count == 2 && e.wound_alike);
+    closed.then_some(wgpu::Face::Back)
 }
 
 #[cfg(test)]
@@ -135,14 +113,14 @@ mod tests {
 
     #[test]
     fn closed_meshes_cull_their_inner_side_and_open_ones_nothing() {
+        // Wound outwards, inwards (turned outwards on load), or mixed (repaired on load).
         assert_eq!(hidden_faces(&tetrahedron(false)), Some(wgpu::Face::Back));
-        assert_eq!(hidden_faces(&tetrahedron(true)), Some(wgpu::Face::Front));
+        assert_eq!(hidden_faces(&tetrahedron(true)), Some(wgpu::Face::Back));
+        let p = [[0., 0., 0.], [1., 0., 0.], [0., 1., 0.], [0., 0., 1.]];
+        let mixed = Mesh::new(&p, &[[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 3, 2]]).unwrap();
+        assert_eq!(hidden_faces(&mixed), Some(wgpu::Face::Back));
         let p = [[0., 0., 0.], [1., 0., 0.], [1., 1., 0.], [0., 1., 0.]];
         let open = Mesh::new(&p, &[[0, 1, 2], [0, 2, 3]]).unwrap();
         assert_eq!(hidden_faces(&open), None);
-        // One face wound the other way: no consistent outside.
-        let p = [[0., 0., 0.], [1., 0., 0.], [0., 1., 0.], [0., 0., 1.]];
-        let mixed = Mesh::new(&p, &[[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 3, 2]]).unwrap();
-        assert_eq!(hidden_faces(&mixed), None);
     }
 }
