@@ -1,11 +1,17 @@
-"""The command line, through a child process as a user runs it."""
+"""The command line: through a child process as a user runs it, or through main() in this
+process where a test watches what happens inside (what is rendered, what is written)."""
 
 from __future__ import annotations
 
+import os
+import shutil
 import subprocess
 import sys
+import weakref
 import xml.etree.ElementTree as ET
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -22,6 +28,52 @@ def _run(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
         timeout=600,
         cwd=cwd,
     )
+
+
+CliRun = Callable[..., "tuple[int, str]"]
+
+
+@pytest.fixture
+def cli(capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch) -> CliRun:
+    """Runs ``main(argv)`` in this process: ``(status, stderr)``. A Renderer made before
+    main returns fails the test when main was meant to stop at the arguments (status 2)."""
+    from ukiyoe.cli import main
+
+    # main quiets Mesa's device-select layer through the environment; undo it afterwards.
+    monkeypatch.setenv("NODEVICE_SELECT", os.environ.get("NODEVICE_SELECT", "1"))
+    made: list[int] = []
+    init = ue.Renderer.__init__
+
+    def counted(self: ue.Renderer, *args: Any, **kwargs: Any) -> None:
+        made.append(1)
+        init(self, *args, **kwargs)
+
+    monkeypatch.setattr(ue.Renderer, "__init__", counted)
+
+    def run(*argv: str) -> tuple[int, str]:
+        made.clear()
+        capsys.readouterr()
+        status = main(list(argv))
+        err = capsys.readouterr().err
+        assert status != 2 or not made, "a renderer was made before the arguments were checked"
+        return status, err
+
+    return run
+
+
+def _one_error_line(stderr: str) -> bool:
+    lines = stderr.splitlines()
+    return len(lines) == 1 and lines[0].startswith("ukiyoe: error: ")
+
+
+def _files_in(folder: Path) -> list[str]:
+    return sorted(p.name for p in folder.iterdir())
+
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
 
 
 @pytest.fixture
@@ -78,21 +130,68 @@ def test_render_styles_differ(gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Pat
 def test_turntable_gif_has_the_asked_frames(
     gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Path
 ) -> None:
+    import imageio.v3 as iio
+
     out = tmp_path / "spin.gif"
-    result = _run("turntable", str(cube_obj), "-o", str(out), "--frames", "4", "--size", "96x64")
+    result = _run(
+        "turntable", str(cube_obj), "-o", str(out), "--frames", "4", "--size", "96x64",
+        "--fps", "20",
+    )  # fmt: skip
     assert result.returncode == 0, result.stderr
+    assert f"wrote {out} (4 frames)" in result.stdout
     with Image.open(out) as gif:
-        assert gif.n_frames == 4 and gif.size == (96, 64)
+        assert gif.n_frames == 4 and gif.size == (96, 64) and gif.info["loop"] == 0
+        assert gif.info["duration"] == 50
+    frames = iio.imread(out, index=None)
+    assert frames.shape[:3] == (4, 64, 96)
+    assert not np.array_equal(frames[0], frames[1])  # it turns
+    assert _files_in(tmp_path) == ["cube.obj", "spin.gif"]
+    assert out.stat().st_mode & 0o777 == 0o666 & ~_umask()
 
 
-def test_turntable_mp4_needs_a_video_backend(tmp_path: Path, cube_obj: Path) -> None:
-    import importlib.util
+def test_turntable_mp4_without_a_video_package_names_it_before_rendering(
+    cli: CliRun, cube_obj: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import ukiyoe._files as files
 
-    if any(importlib.util.find_spec(m) for m in ("imageio_ffmpeg", "av")):
-        pytest.skip("a video backend is installed")
-    result = _run("turntable", str(cube_obj), "-o", str(tmp_path / "spin.mp4"), "--frames", "2")
-    assert result.returncode == 2 and "pip install imageio-ffmpeg" in result.stderr
-    assert not (tmp_path / "spin.mp4").exists()
+    monkeypatch.setattr(files, "video_backend", lambda: None)
+    out = cube_obj.parent / "spin.mp4"
+    status, err = cli("turntable", str(cube_obj), "-o", str(out), "--frames", "2")
+    assert status == 2 and _one_error_line(err)
+    assert "imageio-ffmpeg" in err and "pip install 'ukiyoe[mp4]'" in err
+    assert not out.exists()
+
+
+def test_turntable_mp4_when_a_video_package_is_installed(
+    gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Path
+) -> None:
+    import ukiyoe._files as files
+
+    if files.video_backend() is None:
+        pytest.skip("neither imageio-ffmpeg nor av is installed")
+    out = tmp_path / "spin.mp4"
+    result = _run("turntable", str(cube_obj), "-o", str(out), "--frames", "3", "--size", "64x48")
+    assert result.returncode == 0, result.stderr
+    assert out.stat().st_size > 0 and _files_in(tmp_path) == ["cube.obj", "spin.mp4"]
+    odd = _run("turntable", str(cube_obj), "-o", str(out), "--size", "63x48")
+    assert odd.returncode == 2 and "even width and height" in odd.stderr
+
+
+def test_view_scripted_screenshot_lands_whole(
+    gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Path
+) -> None:
+    if shutil.which("xvfb-run") is None:
+        pytest.skip("xvfb-run is not installed (apt-get install xvfb)")
+    shot = tmp_path / "shot.png"
+    result = subprocess.run(
+        ["xvfb-run", "-a", sys.executable, "-m", "ukiyoe", "view", str(cube_obj),
+         "--frames", "2", "--size", "64x48", "--screenshot", str(shot)],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    with Image.open(shot) as image:
+        assert image.size == (64, 48)
+    assert _files_in(tmp_path) == ["cube.obj", "shot.png"]
 
 
 def test_bench_prints_a_table(gpu: ue.AdapterInfo, cube_obj: Path) -> None:
@@ -116,22 +215,253 @@ def test_info_names_the_adapter(gpu: ue.AdapterInfo) -> None:
     ("args", "message"),
     [
         (["render", "missing.obj", "-o", "x.png"], "no such mesh file"),
-        (["render", "{cube}", "-o", "x.png", "--size", "0x10"], "size must be positive"),
+        (["render", "{cube}", "-o", "x.png", "--size", "0x10"], "argument --size: expected"),
         (["render", "{cube}", "-o", "x.png", "--size", "wide"], "WIDTHxHEIGHT"),
+        (["render", "{cube}", "-o", "x.png", "--size", "20000x10"], "1 to 16384"),
         (["render", "{cube}", "-o", "x.png", "--style", "baroque"], "invalid choice"),
-        (["render", "{cube}", "-o", "x.png", "--reference-scale", "9"], "reference_scale"),
+        (["render", "{cube}", "-o", "x.png", "--reference-scale", "9"], "--reference-scale"),
+        (["render", "{cube}", "-o", "x.png", "--azimuth", "inf"], "--azimuth"),
+        (["render", "{cube}", "-o", "x.png", "--elevation", "90"], "--elevation"),
+        (["render", "{cube}", "-o", "x.png", "--elevation", "nan"], "--elevation"),
+        (["render", "{cube}", "-o", "x.pdq"], "image file"),
+        (["render", "{cube}", "-o", "x.png", "--svg", "x.txt"], "--svg"),
+        (["render", "{cube}"], "-o/--output"),
         (["turntable", "{cube}", "-o", "x.avi"], ".gif or .mp4"),
         (["turntable", "{cube}", "-o", "x.gif", "--frames", "0"], "--frames"),
+        (["turntable", "{cube}", "-o", "x.gif", "--frames", "2.5"], "--frames"),
+        (["turntable", "{cube}", "-o", "x.gif", "--fps", "1e9"], "--fps"),
+        (["turntable", "{cube}", "-o", "x.gif", "--fps", "150"], "hundredths"),
+        (["view", "{cube}", "--frames", "-3"], "--frames"),
+        (["view", "{cube}", "--screenshot", "x.jpg"], "--screenshot"),
         (["bench", "--frames", "0"], "--frames"),
+        (["bench", "--coherence", "--frames", "1"], "--frames"),
+        (["bench", "--coherence", "--steps", "nan"], "--steps"),
+        (["bench", "--coherence", "--motions", "spin"], "--motions"),
+        (["bench", "--coherence", "--tessellation"], "not allowed"),
+        (["bench", "{cube}", "{cube}.txt"], "MODEL"),
+        (["nonsense"], "invalid choice"),
     ],
 )
-def test_bad_arguments_exit_2_with_the_reason(
-    tmp_path: Path, cube_obj: Path, args: list[str], message: str
+def test_bad_arguments_exit_2_before_rendering(
+    cli: CliRun, cube_obj: Path, args: list[str], message: str
 ) -> None:
-    result = _run(*(a.replace("{cube}", str(cube_obj)) for a in args), cwd=tmp_path)
+    status, err = cli(*(a.replace("{cube}", str(cube_obj)) for a in args))
+    assert status == 2, err
+    assert _one_error_line(err) and message in err
+    assert _files_in(cube_obj.parent) == ["cube.obj"]
+
+
+def test_bad_argument_from_a_shell_is_one_line_and_status_2(tmp_path: Path, cube_obj: Path) -> None:
+    out = tmp_path / "spin.gif"
+    result = _run("turntable", str(cube_obj), "-o", str(out), "--fps", "nan")
     assert result.returncode == 2
-    assert message in result.stderr
-    assert "Traceback" not in result.stderr
+    assert result.stderr == (
+        "ukiyoe: error: argument --fps: expected a number from 0.01 to 1000, got 'nan'\n"
+    )
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("fps", ["nan", "0", "-1", "inf", "-inf", "1e-9", "thirty"])
+def test_bad_fps_exits_2_before_rendering_and_leaves_no_file(
+    cli: CliRun, cube_obj: Path, fps: str
+) -> None:
+    out = cube_obj.parent / "spin.gif"
+    status, err = cli("turntable", str(cube_obj), "-o", str(out), f"--fps={fps}", "--frames", "2")
+    assert status == 2
+    assert _one_error_line(err) and "argument --fps" in err and repr(fps) in err
+    assert _files_in(cube_obj.parent) == ["cube.obj"]
+
+
+@pytest.mark.parametrize("command", ["render", "turntable"])
+def test_a_missing_output_folder_exits_2_before_rendering(
+    cli: CliRun, cube_obj: Path, command: str
+) -> None:
+    out = cube_obj.parent / "no-such-folder" / ("out.png" if command == "render" else "out.gif")
+    status, err = cli(command, str(cube_obj), "-o", str(out), "--size", "64x48")
+    assert status == 2
+    assert _one_error_line(err) and "-o/--output" in err and "does not exist" in err
+    assert _files_in(cube_obj.parent) == ["cube.obj"]
+
+
+def test_an_unwritable_destination_is_one_line_without_a_traceback(
+    tmp_path: Path, cube_obj: Path
+) -> None:
+    # Tests run as root, which ignores permissions: a path under a regular file cannot be
+    # written by anyone.
+    out = cube_obj / "spin.gif"
+    result = _run("turntable", str(cube_obj), "-o", str(out), "--frames", "2", "--size", "64x48")
+    assert result.returncode in (1, 2)
+    assert _one_error_line(result.stderr) and "is a file, not a folder" in result.stderr
+    assert _files_in(tmp_path) == ["cube.obj"]
+
+
+def test_a_failure_is_one_line_status_1_and_debug_shows_the_traceback(
+    gpu: ue.AdapterInfo, tmp_path: Path
+) -> None:
+    bad = tmp_path / "bad.obj"
+    bad.write_text("this is not a mesh\n")
+    out = tmp_path / "bad.png"
+    result = _run("render", str(bad), "-o", str(out), "--size", "64x48")
+    assert result.returncode == 1
+    assert _one_error_line(result.stderr) and "Traceback" not in result.stderr
+    for debug in (["--debug", "render", str(bad)], ["render", str(bad), "--debug"]):
+        traced = _run(*debug, "-o", str(out), "--size", "64x48")
+        assert traced.returncode == 1
+        assert "Traceback (most recent call last)" in traced.stderr
+        assert traced.stderr.splitlines()[-1] == result.stderr.strip()
+    assert _files_in(tmp_path) == ["bad.obj"]
+
+
+def test_a_failing_svg_leaves_no_png(cli: CliRun, cube_obj: Path) -> None:
+    png = cube_obj.parent / "cube.png"
+    svg = cube_obj.parent / "missing" / "cube.svg"
+    status, err = cli("render", str(cube_obj), "-o", str(png), "--svg", str(svg))
+    assert status == 2 and _one_error_line(err) and "--svg" in err
+    assert _files_in(cube_obj.parent) == ["cube.obj"]
+
+
+def test_a_failure_while_writing_leaves_neither_output(
+    gpu: ue.AdapterInfo, cli: CliRun, cube_obj: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    png, svg = cube_obj.parent / "cube.png", cube_obj.parent / "cube.svg"
+    png.write_bytes(b"the old print")
+
+    def full_disk(self: ue.Frame, path: object = None, **options: object) -> str:
+        Path(str(path)).write_text("<svg")  # half written
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(ue.Frame, "to_svg", full_disk)
+    status, err = cli("render", str(cube_obj), "-o", str(png), "--svg", str(svg), "--size", "64x48")
+    assert status == 1, err
+    assert _one_error_line(err) and "No space left on device" in err
+    assert png.read_bytes() == b"the old print"
+    assert _files_in(cube_obj.parent) == ["cube.obj", "cube.png"]
+
+
+@pytest.mark.parametrize(
+    ("error", "status", "message"),
+    [
+        (RuntimeError("device lost"), 1, "ukiyoe: error: device lost"),
+        (KeyboardInterrupt(), 130, "ukiyoe: interrupted"),
+    ],
+)
+def test_a_turntable_stopped_midway_leaves_no_partial_file(
+    gpu: ue.AdapterInfo,
+    cli: CliRun,
+    cube_obj: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    error: BaseException,
+    status: int,
+    message: str,
+) -> None:
+    out = cube_obj.parent / "spin.gif"
+    out.write_bytes(b"the old spin")
+    render = ue.Renderer.render_frame
+    calls = []
+
+    def fail_on_the_third(self: ue.Renderer, *args: object, **kwargs: object) -> ue.Frame:
+        calls.append(1)
+        if len(calls) == 3:
+            raise error
+        return render(self, *args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(ue.Renderer, "render_frame", fail_on_the_third)
+    got, err = cli("turntable", str(cube_obj), "-o", str(out), "--frames", "4", "--size", "64x48")
+    assert got == status and len(calls) == 3
+    assert err.strip().splitlines()[-1] == message and "Traceback" not in err
+    assert out.read_bytes() == b"the old spin"
+    assert _files_in(cube_obj.parent) == ["cube.obj", "spin.gif"]
+
+
+def test_turntable_streams_each_frame_to_the_writer(
+    gpu: ue.AdapterInfo, cli: CliRun, cube_obj: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import ukiyoe._files as files
+
+    events: list[str] = []
+    alive: list[int] = []
+    written: list[weakref.ref[np.ndarray]] = []
+    render, open_writer = ue.Renderer.render_frame, files.open_frame_writer
+
+    def counted_render(self: ue.Renderer, *args: object, **kwargs: object) -> ue.Frame:
+        events.append("render")
+        return render(self, *args, **kwargs)  # type: ignore[arg-type]
+
+    class Recorder:
+        def __init__(self, inner: files.FrameWriter) -> None:
+            self.inner = inner
+
+        def write(self, image: np.ndarray) -> None:
+            events.append("write")
+            alive.append(sum(ref() is not None for ref in written))  # earlier frames still held
+            written.append(weakref.ref(image))
+            self.inner.write(image)
+
+        def close(self) -> None:
+            events.append("close")
+            self.inner.close()
+
+    monkeypatch.setattr(ue.Renderer, "render_frame", counted_render)
+    monkeypatch.setattr(files, "open_frame_writer", lambda *a: Recorder(open_writer(*a)))
+    out = cube_obj.parent / "spin.gif"
+    status, err = cli(
+        "turntable", str(cube_obj), "-o", str(out), "--frames", "4", "--size", "64x48"
+    )
+    assert status == 0, err
+    # Each frame goes to the file as soon as it is drawn, and is let go once written.
+    assert events == ["render", "write"] * 4 + ["close"]
+    assert alive == [0, 0, 0, 0]
+    with Image.open(out) as gif:
+        assert gif.n_frames == 4
+
+
+def test_gif_writer_appends_each_frame_to_the_file(tmp_path: Path) -> None:
+    from ukiyoe._files import GifWriter
+
+    out = tmp_path / "ramp.gif"
+    y, x = np.mgrid[0:48, 0:64]
+    frames = [
+        np.stack([x * 4, y * 5, np.full_like(x, 60 * i)], axis=-1).astype(np.uint8)
+        for i in range(5)
+    ]
+    writer = GifWriter(out, 64, 48, fps=30.0)
+    sizes = []
+    for frame in frames:
+        writer.write(frame)
+        sizes.append(out.stat().st_size)
+    writer.close()
+    assert all(b > a for a, b in zip(sizes, sizes[1:])), sizes  # on disk as it goes
+    with Image.open(out) as gif:
+        assert gif.n_frames == 5 and gif.size == (64, 48) and gif.info["loop"] == 0
+        durations = []
+        for i, frame in enumerate(frames):
+            gif.seek(i)
+            durations.append(gif.info["duration"])
+            back = np.asarray(gif.convert("RGB"), dtype=np.int16)
+            assert np.abs(back - frame).mean() < 4, i
+    assert durations == [30, 40, 30, 30, 40]  # hundredths, keeping to 30 fps
+    with pytest.raises(ValueError, match="64x48"):
+        GifWriter(tmp_path / "other.gif", 64, 48, fps=30.0).write(frames[0][:10])
+
+
+def test_atomic_outputs_land_together_or_not_at_all(tmp_path: Path) -> None:
+    from ukiyoe._files import atomic_outputs
+
+    old, new = tmp_path / "old.txt", tmp_path / "new.txt"
+    old.write_text("old")
+    for error in (RuntimeError("boom"), KeyboardInterrupt()):
+        with pytest.raises(type(error)), atomic_outputs(old, new) as (a, b):
+            assert a.parent == tmp_path and a.suffix == ".txt"
+            a.write_text("replaced")
+            b.write_text("written")
+            raise error
+        assert old.read_text() == "old" and _files_in(tmp_path) == ["old.txt"]
+    with atomic_outputs(old, new) as (a, b):
+        a.write_text("replaced")
+        b.write_text("written")
+    assert old.read_text() == "replaced" and new.read_text() == "written"
+    assert _files_in(tmp_path) == ["new.txt", "old.txt"]
+    assert new.stat().st_mode & 0o777 == 0o666 & ~_umask()
 
 
 def test_version() -> None:

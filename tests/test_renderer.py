@@ -3,6 +3,9 @@ determinism and threads."""
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 import threading
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -32,6 +35,7 @@ def test_adapter_info(renderer: ue.Renderer, gpu: ue.AdapterInfo) -> None:
     info = renderer.adapter
     assert info == gpu
     assert info.name and info.backend and info.max_texture_side >= 2048
+    assert info.max_buffer_bytes >= 1 << 28
     adapters = ue.list_adapters()
     assert any(info.name in a for a in adapters)
 
@@ -208,3 +212,21 @@ def test_bad_render_arguments(renderer: ue.Renderer) -> None:
         renderer.render_frame(cube_scene(), (0, 0, 5))  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="no visible objects"):
         renderer.render_frame(ue.Scene())
+
+
+def test_an_ordinary_render_prints_nothing_on_stderr(gpu: ue.AdapterInfo) -> None:
+    # As on a server or in cron: no XDG_RUNTIME_DIR (Mesa's device-select layer complained).
+    env = {k: v for k, v in os.environ.items() if k not in ("XDG_RUNTIME_DIR", "NODEVICE_SELECT")}
+    script = (
+        "import ukiyoe as ue, numpy as np\n"
+        "p = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)\n"
+        "s = ue.Scene(); s.add_mesh((p, [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]))\n"
+        "f = ue.Renderer(64, 48).render_frame(s)\n"
+        "print(len(f.strokes))\n"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120
+    )
+    assert result.returncode == 0, result.stderr
+    assert int(result.stdout) > 0
+    assert result.stderr == ""

@@ -110,12 +110,10 @@ def test_bad_sources_and_attributes() -> None:
         obj.mesh = cube_arrays()  # type: ignore[assignment]
     with pytest.raises(ValueError, match="transform"):
         ue.Scene().add_mesh(cube_arrays(), transform=np.zeros((2, 2)))
-    # A singular transform passes the shape check but not the core's.
-    obj.transform = np.zeros((4, 4))
-    scene = ue.Scene()
-    scene.objects.append(obj)
+    # A singular transform is refused where it is set, not first by the core at render time.
     with pytest.raises(ValueError, match="invertible"):
-        ue._ukiyoe.validate_scene(scene._native())
+        obj.transform = np.zeros((4, 4))
+    np.testing.assert_array_equal(obj.transform, np.eye(4))
 
 
 def test_lights() -> None:

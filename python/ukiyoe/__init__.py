@@ -14,10 +14,19 @@ After Brown & Arandjelović, "Making Japanese Ukiyo-e Art 3D in Real-Time" (Sci 
 
 from __future__ import annotations
 
+import os
+
+# Quiet by default: Mesa's device-select Vulkan layer asks Wayland for the default GPU, and
+# without XDG_RUNTIME_DIR (servers, CI, cron) libwayland prints an error twice per process.
+# wgpu ranks the adapters itself, so the layer adds nothing there; it is turned off before
+# the first device opens, unless the caller set NODEVICE_SELECT already.
+if not os.environ.get("XDG_RUNTIME_DIR"):
+    os.environ.setdefault("NODEVICE_SELECT", "1")
+
 from . import stages
 from ._ukiyoe import __version__
 from .camera import Camera, Projection
-from .errors import DisplayError, NoAdapterError
+from .errors import DisplayError, InputTypeError, NoAdapterError
 from .frame import STAGES, Frame, Stroke
 from .renderer import PAPER_COLOUR, AdapterInfo, Renderer, list_adapters
 from .scene import Light, Mesh, ObjectEdges, Scene, SceneObject, load_meshes
@@ -55,6 +64,7 @@ __all__ = [
     "LineStyle",
     "Mesh",
     "NoAdapterError",
+    "InputTypeError",
     "Noise",
     "ObjectEdges",
     "PAPER_COLOUR",

@@ -5,6 +5,7 @@ each (``Scene._native``, ``Camera._native``, the styles' ``_native``); arrays cr
 C-contiguous numpy arrays.
 """
 
+from collections.abc import Sequence
 from typing import Literal, final
 
 import numpy as np
@@ -30,6 +31,7 @@ __all__ = [
     "validate_colour_style",
     "validate_line_style",
     "validate_scene",
+    "validate_transform",
     "Mesh",
     "show",
     "__version__",
@@ -146,8 +148,9 @@ class Renderer:
     def set_options(self, options: _Options) -> None:
         """Changes the options, keeping the device and the uploaded meshes."""
     @property
-    def adapter(self) -> tuple[str, str, str, str, str, int]:
-        """(name, backend, driver, driver_info, device_type, max_texture_side)."""
+    def adapter(self) -> tuple[str, str, str, str, str, int, int]:
+        """(name, backend, driver, driver_info, device_type, max_texture_side,
+        max_buffer_bytes)."""
     @property
     def coherent(self) -> bool:
         """Whether each frame continues the strokes of the one before."""
@@ -183,6 +186,10 @@ def validate_colour_style(colour: _ColourDesc) -> None:
 
 def validate_line_style(lines: _LineDesc) -> None:
     """Checks a keyblock description, raising ValueError naming the first bad field."""
+
+def validate_transform(rows: Sequence[float]) -> None:
+    """Checks an object transform (16 floats, row-major): ValueError unless finite and
+    invertible."""
 
 def validate_scene(scene: _SceneDesc) -> None:
     """Checks a whole scene description, raising ValueError naming the first bad part."""

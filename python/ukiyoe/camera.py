@@ -14,7 +14,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import _ukiyoe
-from .styles import _number
+from .errors import _g, _type_error
+from .styles import _F32_MAX, _count, _number, _numbers
 
 if TYPE_CHECKING:
     from .scene import Scene
@@ -34,11 +35,14 @@ class Projection(enum.Enum):
 
 
 def _point(name: str, value: Any) -> Vec3:
-    array = np.asarray(value, dtype=np.float64)
-    if array.shape != (3,):
-        raise ValueError(f"{name} must be 3 numbers (x, y, z), got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be finite, got {tuple(array.tolist())}")
+    """Three finite numbers (a point or a direction) as floats. InputTypeError for anything
+    that is not numbers, ValueError for another count or a non-finite coordinate."""
+    array = _numbers(name, value, "3 numbers (x, y, z)", (3,))
+    if not np.all(np.isfinite(array)) or np.any(np.abs(array) > _F32_MAX):
+        shown = ", ".join(_g(c) for c in array.tolist())
+        raise ValueError(
+            f"{name} must be finite, at most {_g(_F32_MAX)} in magnitude, got ({shown})"
+        )
     x, y, z = (float(c) for c in array)
     return (x, y, z)
 
@@ -50,7 +54,8 @@ class Camera:
     ``size`` is the vertical field of view in degrees for :attr:`Projection.PERSPECTIVE`
     ([1, 170]) and the visible world height for :attr:`Projection.ORTHOGRAPHIC`. ``near`` and
     ``far`` bound the visible depth (world units, 0 < near < far). ValueError when ``eye``
-    equals ``target``, ``up`` is along the view or a number is out of range.
+    equals ``target``, ``up`` is along the view or a number is out of range;
+    :class:`ukiyoe.errors.InputTypeError` (a TypeError) for a point or number of the wrong type.
     """
 
     eye: Vec3
@@ -68,7 +73,7 @@ class Camera:
         for name in ("size", "near", "far"):
             object.__setattr__(self, name, _number(name, getattr(self, name)))
         if not isinstance(self.projection, Projection):
-            raise ValueError(f"projection must be a Projection, got {self.projection!r}")
+            raise _type_error("projection", "a ukiyoe.Projection", self.projection)
         desc = (
             self.eye,
             self.target,
@@ -100,7 +105,7 @@ class Camera:
             target=target,
             up=up,
             projection=Projection.PERSPECTIVE,
-            size=fov_y_deg,
+            size=_number("fov_y_deg", fov_y_deg),
             near=distance * 1e-3 if near is None else near,
             far=distance * 1e3 if far is None else far,
         )
@@ -123,7 +128,7 @@ class Camera:
             target=target,
             up=up,
             projection=Projection.ORTHOGRAPHIC,
-            size=height,
+            size=_number("height", height),
             near=distance * 1e-3 if near is None else near,
             far=distance * 1e3 if far is None else far,
         )
@@ -145,6 +150,12 @@ class Camera:
         -Z from +Z) and ``elevation_deg`` above the horizon ((-90, 90)), for images of
         width/height ``aspect``. ValueError for a scene with no visible object.
         """
+        from .scene import Scene
+
+        if not isinstance(scene, Scene):
+            raise _type_error("scene", "a ukiyoe.Scene", scene)
+        if not isinstance(projection, Projection):
+            raise _type_error("projection", "a ukiyoe.Projection", projection)
         bounds = scene.bounds()
         if bounds is None:
             raise ValueError("cannot fit a camera to a scene with no visible objects")
@@ -179,11 +190,13 @@ class Camera:
         Returns ``(n, 3) float32``: pixel x, pixel y and depth in [0, 1]; rows of NaN for
         points outside the near/far range.
         """
-        from .scene import _matrix_rows, _positions
+        from .scene import _matrix_rows, _positions, _transform
 
         array = _positions(points, "points")
-        rows = _matrix_rows(np.eye(4) if transform is None else transform)
-        return _ukiyoe.project_points(self._desc, rows, array, int(width), int(height))
+        rows = _matrix_rows(np.eye(4) if transform is None else _transform(transform))
+        return _ukiyoe.project_points(
+            self._desc, rows, array, _count("width", width), _count("height", height)
+        )
 
     def _native(self) -> tuple[Any, ...]:
         return self._desc

@@ -2,6 +2,7 @@
 
 ::
 
+    ukiyoe [--debug] COMMAND ...
     ukiyoe demo [-o ukiyoe-demo.png] [--size 1280x720]
     ukiyoe render MODEL -o out.png [--size 1280x720] [--svg out.svg] [--azimuth 30]
                   [--elevation 20] [--style edo|night|ink-only] [--reference-scale 1]
@@ -11,20 +12,52 @@
     ukiyoe bench --coherence [MODEL ...] [--frames 36] [--steps 0.25,2] [--motions orbit,turn,dolly]
     ukiyoe bench --tessellation
     ukiyoe info
+
+Every argument is checked before anything is rendered; a bad one is a usage error: one line
+``ukiyoe: error: ...`` on stderr and exit status 2. A failure while rendering or writing is one
+such line and status 1 (3 when no GPU adapter or display can be opened; 130 on Ctrl-C), with
+the traceback only under ``--debug``. Outputs are written to temporary files beside them and
+renamed into place once all of them are complete, so a failure leaves no partial file.
+Animations are streamed to their file one frame at a time.
 """
 
 from __future__ import annotations
 
 import argparse
+import io
+import math
 import os
 import sys
-from collections.abc import Sequence
+import traceback
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import NoReturn
 
 from . import __version__
 from .errors import DisplayError, NoAdapterError
 
 __all__ = ["main", "parse_size"]
+
+MAX_SIDE = 16384
+"""The largest image side the core accepts, in pixels."""
+MAX_FRAMES = 100_000
+"""The most frames one command renders."""
+REFERENCE_SCALES = (0.25, 2.0)
+ELEVATIONS = (-89.9, 89.9)
+AZIMUTHS = (-1e6, 1e6)
+FPS = (0.01, 1000.0)
+MAX_STEP = 360.0
+
+
+class _UsageError(Exception):
+    """A bad argument found after parsing: exit status 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """Reports a usage error as one line, ``ukiyoe: error: ...``, and exits with status 2."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"ukiyoe: error: {_one_line(message)}\n")
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -40,57 +73,130 @@ def parse_size(text: str) -> tuple[int, int]:
 
 def _size(text: str) -> tuple[int, int]:
     try:
-        return parse_size(text)
-    except ValueError as error:
-        raise argparse.ArgumentTypeError(str(error)) from None
+        width, height = parse_size(text)
+    except ValueError:
+        width = height = 0
+    if not (1 <= width <= MAX_SIDE and 1 <= height <= MAX_SIDE):
+        raise argparse.ArgumentTypeError(
+            f"expected WIDTHxHEIGHT with sides from 1 to {MAX_SIDE} pixels (e.g. 1280x720), "
+            f"got {text!r}"
+        )
+    return width, height
+
+
+def _number(low: float, high: float) -> Callable[[str], float]:
+    """An argparse type: a finite number in ``[low, high]``."""
+
+    def number(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not (math.isfinite(value) and low <= value <= high):
+            raise argparse.ArgumentTypeError(
+                f"expected a number from {low:g} to {high:g}, got {text!r}"
+            )
+        return value
+
+    return number
+
+
+def _whole(low: int, high: int) -> Callable[[str], int]:
+    """An argparse type: a whole number in ``[low, high]``."""
+
+    def whole(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            value = low - 1
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(
+                f"expected a whole number from {low} to {high}, got {text!r}"
+            )
+        return value
+
+    return whole
+
+
+def _floats(text: str) -> tuple[float, ...]:
+    try:
+        values = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        values = (math.nan,)
+    if not all(math.isfinite(v) and abs(v) <= MAX_STEP for v in values):
+        raise argparse.ArgumentTypeError(
+            f"expected numbers from -{MAX_STEP:g} to {MAX_STEP:g} separated by commas "
+            f"(e.g. 0.25,2), got {text!r}"
+        )
+    return values
+
+
+def _words(text: str) -> tuple[str, ...]:
+    return tuple(w.strip() for w in text.split(",") if w.strip())
 
 
 def _parser() -> argparse.ArgumentParser:
     from .styles import Preset
 
     styles = [p.value for p in Preset]
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="ukiyoe", description="Render 3D meshes as Japanese ukiyo-e woodblock prints."
     )
     parser.add_argument("--version", action="version", version=f"ukiyoe {__version__}")
+    debug_help = "on failure, print the traceback"
+    parser.add_argument("--debug", action="store_true", help=debug_help)
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
-    demo = commands.add_parser("demo", help="render the procedural demo print")
+    def command(name: str, help: str) -> argparse.ArgumentParser:
+        sub = commands.add_parser(name, help=help)
+        # Also after the command; SUPPRESS keeps `ukiyoe --debug CMD` from being reset.
+        sub.add_argument("--debug", action="store_true", default=argparse.SUPPRESS, help=debug_help)
+        return sub
+
+    size_help = "WIDTHxHEIGHT"
+    demo = command("demo", "render the procedural demo print")
     demo.add_argument("-o", "--output", type=Path, default=Path("ukiyoe-demo.png"))
-    demo.add_argument("--size", type=_size, default=(1280, 720), help="WIDTHxHEIGHT")
+    demo.add_argument("--size", type=_size, default=(1280, 720), help=size_help)
 
     def view_options(command: argparse.ArgumentParser, size: tuple[int, int]) -> None:
         command.add_argument("model", type=Path, help="OBJ, PLY, STL, OFF, GLB or GLTF file")
         command.add_argument("-o", "--output", type=Path, required=True)
-        command.add_argument("--size", type=_size, default=size, help="WIDTHxHEIGHT")
-        command.add_argument("--elevation", type=float, default=20.0, help="degrees")
+        command.add_argument("--size", type=_size, default=size, help=size_help)
+        command.add_argument("--elevation", type=_number(*ELEVATIONS), default=20.0, help="degrees")
         command.add_argument("--style", choices=styles, default="edo")
-        command.add_argument("--reference-scale", type=float, default=1.0)
+        command.add_argument("--reference-scale", type=_number(*REFERENCE_SCALES), default=1.0)
 
-    render = commands.add_parser("render", help="render one model to an image")
+    render = command("render", "render one model to an image")
     view_options(render, (1280, 720))
-    render.add_argument("--azimuth", type=float, default=30.0, help="degrees")
+    render.add_argument("--azimuth", type=_number(*AZIMUTHS), default=30.0, help="degrees")
     render.add_argument("--svg", type=Path, help="also write the strokes as SVG")
 
-    turntable = commands.add_parser("turntable", help="render a model turning, to GIF or MP4")
+    turntable = command("turntable", "render a model turning, to GIF or MP4")
     view_options(turntable, (640, 360))
-    turntable.add_argument("--frames", type=int, default=120)
-    turntable.add_argument("--fps", type=float, default=30.0)
+    turntable.add_argument("--frames", type=_whole(1, MAX_FRAMES), default=120)
+    turntable.add_argument("--fps", type=_number(*FPS), default=30.0)
 
-    view = commands.add_parser("view", help="open the interactive viewer on a model")
+    view = command("view", "open the interactive viewer on a model")
     view.add_argument("model", type=Path, help="OBJ, PLY, STL, OFF, GLB or GLTF file")
-    view.add_argument("--size", type=_size, default=(1280, 720), help="WIDTHxHEIGHT")
-    view.add_argument("--frames", type=int, help="run a scripted orbit of N frames, then exit")
+    view.add_argument("--size", type=_size, default=(1280, 720), help=size_help)
+    view.add_argument(
+        "--frames", type=_whole(1, MAX_FRAMES), help="run a scripted orbit of N frames, then exit"
+    )
     view.add_argument("--screenshot", type=Path, help="where S (and a scripted run) saves")
     view.add_argument("--no-vsync", action="store_true", help="present without waiting")
     view.add_argument("--style", choices=styles, default="edo")
-    view.add_argument("--reference-scale", type=float, default=1.0)
+    view.add_argument("--reference-scale", type=_number(*REFERENCE_SCALES), default=1.0)
 
-    bench = commands.add_parser("bench", help="time each stage on the paper's scenes")
+    bench = command("bench", "time each stage on the paper's scenes")
     bench.add_argument("models", nargs="*", type=Path, help="models (default: paper scenes)")
-    bench.add_argument("--size", type=_size, default=(1280, 720), help="WIDTHxHEIGHT")
-    bench.add_argument("--frames", type=int, help="timed frames per scene (30) or per motion (36)")
+    bench.add_argument("--size", type=_size, default=(1280, 720), help=size_help)
     bench.add_argument(
+        "--frames",
+        type=_whole(1, MAX_FRAMES),
+        help="timed frames per scene (30) or per motion (36)",
+    )
+    kind = bench.add_mutually_exclusive_group()
+    kind.add_argument(
         "--coherence",
         action="store_true",
         help="measure how strokes hold still in motion, stateless and coherent",
@@ -101,14 +207,200 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument(
         "--motions", type=_words, default=("orbit", "turn", "dolly"), help="orbit,turn,dolly"
     )
-    bench.add_argument(
+    kind.add_argument(
         "--tessellation",
         action="store_true",
         help="strokes and ink of an icosphere's outline from 20k to 1.3M triangles",
     )
 
-    commands.add_parser("info", help="version, adapters, driver and limits")
+    command("info", "version, adapters, driver and limits")
     return parser
+
+
+# ---------------------------------------------------------------------------------------------
+# Checks after parsing, before anything is loaded or rendered
+
+
+def _validate(args: argparse.Namespace) -> None:
+    """Raises _UsageError for the first bad argument of ``args``."""
+    command = args.command
+    outputs: list[tuple[str, Path]] = []
+    if command in ("render", "turntable", "view"):
+        _check_model(args.model, "MODEL")
+    if command == "bench":
+        for model in args.models:
+            _check_model(model, "MODEL")
+        _check_bench(args)
+    if command in ("demo", "render"):
+        _check_image_output(args.output, "-o/--output")
+        outputs.append(("-o/--output", args.output))
+    if command == "render" and args.svg is not None:
+        _check_output(args.svg, "--svg", (".svg",), "an SVG file")
+        outputs.append(("--svg", args.svg))
+    if command == "turntable":
+        _check_turntable(args)
+        outputs.append(("-o/--output", args.output))
+    if command == "view" and args.screenshot is not None:
+        _check_output(args.screenshot, "--screenshot", (".png",), "a PNG file")
+        outputs.append(("--screenshot", args.screenshot))
+    _check_distinct(outputs, getattr(args, "model", None))
+
+
+def _check_model(path: Path, option: str) -> None:
+    from .scene import MESH_SUFFIXES
+
+    if path.is_dir():
+        raise _UsageError(f"argument {option}: expected a mesh file, got the folder {str(path)!r}")
+    if not path.is_file():
+        raise _UsageError(f"argument {option}: no such mesh file: {str(path)!r}")
+    if path.suffix.lower() not in MESH_SUFFIXES:
+        raise _UsageError(
+            f"argument {option}: expected a mesh file ending in {', '.join(MESH_SUFFIXES)}, "
+            f"got {str(path)!r}"
+        )
+
+
+def _check_output(path: Path, option: str, suffixes: Sequence[str], kind: str) -> None:
+    """The suffix is one of ``suffixes`` and the file can be created in its folder."""
+    if path.suffix.lower() not in suffixes:
+        raise _UsageError(
+            f"argument {option}: expected {kind} ending in {' or '.join(suffixes)}, "
+            f"got {str(path)!r}"
+        )
+    _check_destination(path, option)
+
+
+def _check_destination(path: Path, option: str) -> None:
+    """``path`` names a file (new or not) in an existing, writable folder."""
+    if path.is_dir():
+        raise _UsageError(f"argument {option}: expected a file name, got the folder {str(path)!r}")
+    folder = path.parent
+    if not folder.is_dir():
+        # Name the part of the path that is wrong: the nearest existing ancestor.
+        existing = folder
+        while not existing.exists() and existing != existing.parent:
+            existing = existing.parent
+        if existing.exists() and not existing.is_dir():
+            raise _UsageError(
+                f"argument {option}: cannot write {str(path)!r}: {str(existing)!r} is a file, "
+                "not a folder"
+            )
+        raise _UsageError(
+            f"argument {option}: cannot write {str(path)!r}: the folder {str(folder)!r} "
+            "does not exist"
+        )
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise _UsageError(
+            f"argument {option}: cannot write {str(path)!r}: the folder {str(folder)!r} "
+            "is not writable"
+        )
+
+
+def _check_image_output(path: Path, option: str) -> None:
+    """The suffix names an image format Pillow can write a frame in (tried on a pixel)."""
+    from PIL import Image
+
+    suffix = path.suffix.lower()
+    fmt = Image.registered_extensions().get(suffix)
+    ok = fmt is not None
+    if ok:
+        pixel = Image.new("RGBA", (1, 1))
+        if suffix in (".jpg", ".jpeg", ".bmp"):  # as Frame.save does
+            pixel = pixel.convert("RGB")
+        try:
+            pixel.save(io.BytesIO(), format=fmt)
+        except Exception:
+            ok = False
+    if not ok:
+        raise _UsageError(
+            f"argument {option}: expected an image file Pillow can write (e.g. .png, .jpg, "
+            f".webp, .tif), got {str(path)!r}"
+        )
+    _check_destination(path, option)
+
+
+def _check_turntable(args: argparse.Namespace) -> None:
+    from ._files import ANIMATION_SUFFIXES, GIF_FPS, MP4_PACKAGE, video_backend
+
+    _check_output(args.output, "-o/--output", ANIMATION_SUFFIXES, "a GIF or MP4 file")
+    if args.output.suffix.lower() == ".gif":
+        low, high = GIF_FPS
+        if not low <= args.fps <= high:
+            raise _UsageError(
+                f"argument --fps: a GIF's frame delays are hundredths of a second; expected a "
+                f"number from {low:g} to {high:g}, got {args.fps:g}"
+            )
+        return
+    backend = video_backend()
+    if backend is None:
+        raise _UsageError(
+            f"argument -o/--output: writing MP4 needs the {MP4_PACKAGE} package, which is not "
+            f"installed: run `pip install 'ukiyoe[mp4]'` (or write a .gif)"
+        )
+    if backend == "imageio-ffmpeg":
+        import imageio_ffmpeg  # type: ignore[import-not-found,unused-ignore]
+
+        try:
+            imageio_ffmpeg.get_ffmpeg_exe()
+        except Exception as error:
+            raise _UsageError(
+                f"argument -o/--output: writing MP4 needs an ffmpeg program: {_one_line(error)}"
+            ) from None
+    width, height = args.size
+    if width % 2 or height % 2:
+        raise _UsageError(
+            f"argument --size: MP4 (H.264) needs an even width and height, got {width}x{height}"
+        )
+
+
+def _check_bench(args: argparse.Namespace) -> None:
+    from .coherence import MOTIONS
+
+    if args.tessellation:
+        return
+    least = 2 if args.coherence else 1
+    if args.frames is not None and args.frames < least:
+        raise _UsageError(
+            f"argument --frames: expected at least {least} with --coherence, got {args.frames}"
+        )
+    if not args.coherence:
+        return
+    unknown = [m for m in args.motions if m not in MOTIONS]
+    if not args.motions or unknown:
+        raise _UsageError(
+            f"argument --motions: expected some of {','.join(MOTIONS)} separated by commas, "
+            f"got {','.join(args.motions) or 'nothing'}"
+        )
+    frames = args.frames if args.frames is not None else 36
+    if "dolly" in args.motions:
+        step = max(args.steps)
+        if step * (frames - 1) >= 100:
+            raise _UsageError(
+                f"argument --steps: a dolly moves by step percent of the distance per frame; "
+                f"expected step x (frames - 1) below 100, got {step:g} x {frames - 1}"
+            )
+
+
+def _check_distinct(outputs: list[tuple[str, Path]], model: Path | None) -> None:
+    seen: dict[str, str] = {}
+    if model is not None:
+        seen[os.path.realpath(model)] = "MODEL"
+    for option, path in outputs:
+        key = os.path.realpath(path)
+        if key in seen:
+            raise _UsageError(
+                f"argument {option}: expected a file other than {seen[key]}'s, got {str(path)!r}"
+            )
+        seen[key] = option
+
+
+# ---------------------------------------------------------------------------------------------
+# Running
+
+
+def _one_line(error: BaseException | str) -> str:
+    text = " ".join(str(error).split())
+    return text or type(error).__name__
 
 
 def _quiet_device_select_layer() -> None:
@@ -125,24 +417,40 @@ def _quiet_device_select_layer() -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Runs the command line; returns the exit status."""
-    args = _parser().parse_args(argv)
+    """Runs the command line; returns the exit status (2 for a bad argument, 1 for a failure,
+    3 without a GPU adapter or display, 130 when interrupted)."""
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as stop:  # --help, --version and usage errors
+        return stop.code if isinstance(stop.code, int) else (0 if stop.code is None else 2)
+    try:
+        _validate(args)
+    except _UsageError as error:
+        print(f"ukiyoe: error: {_one_line(error)}", file=sys.stderr)
+        return 2
     _quiet_device_select_layer()
     try:
         return _COMMANDS[args.command](args)
-    except (ValueError, FileNotFoundError) as error:
-        print(f"ukiyoe {args.command}: {error}", file=sys.stderr)
-        return 2
-    except (NoAdapterError, DisplayError) as error:
-        print(f"ukiyoe {args.command}: {error}", file=sys.stderr)
-        return 3
+    except KeyboardInterrupt:
+        if args.debug:
+            traceback.print_exc()
+        print("ukiyoe: interrupted", file=sys.stderr)
+        return 130
+    except Exception as error:
+        if args.debug:
+            traceback.print_exc()
+        print(f"ukiyoe: error: {_one_line(error)}", file=sys.stderr)
+        return 3 if isinstance(error, (NoAdapterError, DisplayError)) else 1
 
 
 def _demo(args: argparse.Namespace) -> int:
+    from ._files import atomic_outputs
     from .demo import render_demo
 
     width, height = args.size
-    frame = render_demo(args.output, width, height)
+    with atomic_outputs(args.output) as (image,):
+        frame = render_demo(None, width, height)
+        frame.save(image)
     print(f"wrote {args.output} ({len(frame.strokes)} strokes, {frame.timings['total']:.0f} ms)")
     return 0
 
@@ -173,85 +481,76 @@ def _renderer(args: argparse.Namespace, preset):  # type: ignore[no-untyped-def]
 
 
 def _render(args: argparse.Namespace) -> int:
+    from ._files import atomic_outputs
     from .camera import Camera
 
-    scene, preset = _model_scene(args)
-    renderer = _renderer(args, preset)
-    camera = Camera.fit(scene, args.azimuth, args.elevation, renderer.aspect)
-    frame = renderer.render_frame(scene, camera)
-    frame.save(args.output)
-    if args.svg is not None:
-        frame.to_svg(args.svg)
+    outputs = [args.output] if args.svg is None else [args.output, args.svg]
+    with atomic_outputs(*outputs) as files:
+        scene, preset = _model_scene(args)
+        renderer = _renderer(args, preset)
+        camera = Camera.fit(scene, args.azimuth, args.elevation, renderer.aspect)
+        frame = renderer.render_frame(scene, camera)
+        frame.save(files[0])
+        if args.svg is not None:
+            frame.to_svg(files[1])
     print(f"wrote {args.output} ({len(frame.strokes)} strokes, {frame.timings['total']:.0f} ms)")
     return 0
 
 
 def _turntable(args: argparse.Namespace) -> int:
-    import imageio.v3 as iio
-    import numpy as np
     from tqdm import tqdm
 
+    from ._files import atomic_outputs, open_frame_writer
     from .camera import Camera
 
-    if args.frames < 1:
-        raise ValueError(f"--frames must be at least 1, got {args.frames}")
-    if args.fps <= 0:
-        raise ValueError(f"--fps must be positive, got {args.fps}")
-    suffix = args.output.suffix.lower()
-    if suffix not in (".gif", ".mp4"):
-        raise ValueError(f"turntable output must be .gif or .mp4, got {args.output.name!r}")
-    if suffix == ".mp4" and not _has_video_backend():
-        raise ValueError(
-            "writing MP4 needs a video backend: `pip install imageio-ffmpeg` (or `pip install "
-            "av`), or write a .gif"
-        )
-    scene, preset = _model_scene(args)
-    renderer = _renderer(args, preset)
-    images = []
-    for i in tqdm(range(args.frames), desc="turntable", unit="frame"):
-        azimuth = 360.0 * i / args.frames
-        camera = Camera.fit(scene, azimuth, args.elevation, renderer.aspect)
-        images.append(renderer.render_frame(scene, camera).image[..., :3])
-    frames = np.stack(images)
-    if suffix == ".gif":
-        iio.imwrite(args.output, frames, duration=1000.0 / args.fps, loop=0)
-    else:
-        iio.imwrite(args.output, frames, fps=args.fps)
+    width, height = args.size
+    with atomic_outputs(args.output) as (animation,):
+        scene, preset = _model_scene(args)
+        renderer = _renderer(args, preset)
+        writer = open_frame_writer(animation, width, height, args.fps)
+        try:
+            for i in tqdm(range(args.frames), desc="turntable", unit="frame"):
+                azimuth = 360.0 * i / args.frames
+                camera = Camera.fit(scene, azimuth, args.elevation, renderer.aspect)
+                writer.write(renderer.render_frame(scene, camera).image)
+        except BaseException:
+            try:
+                writer.close()
+            except Exception:
+                pass  # the first failure is the one to report; the file is removed
+            raise
+        writer.close()
     print(f"wrote {args.output} ({args.frames} frames)")
     return 0
 
 
 def _view(args: argparse.Namespace) -> int:
+    from ._files import atomic_outputs
     from .viewer import view_model
 
-    report = view_model(
-        args.model,
-        size=args.size,
-        frames=args.frames,
-        screenshot=args.screenshot,
-        vsync=not args.no_vsync,
-        style=args.style,
-        reference_scale=args.reference_scale,
-    )
+    def run(screenshot: Path | None):  # type: ignore[no-untyped-def]
+        return view_model(
+            args.model,
+            size=args.size,
+            frames=args.frames,
+            screenshot=screenshot,
+            vsync=not args.no_vsync,
+            style=args.style,
+            reference_scale=args.reference_scale,
+        )
+
+    if args.frames is None or args.screenshot is None:
+        # Interactively S may save many times, straight to the file.
+        report = run(args.screenshot)
+    else:
+        with atomic_outputs(args.screenshot) as (shot,):
+            report = run(shot)
+            if shot.stat().st_size == 0:
+                raise RuntimeError(
+                    f"the viewer closed before its last frame; {args.screenshot} not written"
+                )
     print(report)
     return 0
-
-
-def _has_video_backend() -> bool:
-    import importlib.util
-
-    return any(importlib.util.find_spec(m) is not None for m in ("imageio_ffmpeg", "av"))
-
-
-def _floats(text: str) -> tuple[float, ...]:
-    try:
-        return tuple(float(v) for v in text.split(","))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected numbers like 0.25,2, got {text!r}") from None
-
-
-def _words(text: str) -> tuple[str, ...]:
-    return tuple(w for w in text.split(",") if w)
 
 
 def _bench(args: argparse.Namespace) -> int:
@@ -261,15 +560,13 @@ def _bench(args: argparse.Namespace) -> int:
         print(format_tessellation(run_tessellation()))
         return 0
     frames = args.frames if args.frames is not None else (36 if args.coherence else 30)
-    if frames < (2 if args.coherence else 1):
-        raise ValueError(f"--frames must be at least {2 if args.coherence else 1}, got {frames}")
     if args.coherence:
         from .coherence import format_coherence, run_coherence
 
-        results = run_coherence(
+        measured = run_coherence(
             args.models, size=args.size, frames=frames, steps=args.steps, motions=args.motions
         )
-        print(format_coherence(results))
+        print(format_coherence(measured))
         return 0
     from .bench import format_table, run_bench
 

@@ -9,6 +9,7 @@ import numpy as np
 
 from . import _ukiyoe
 from .camera import Camera
+from .errors import _type_error
 from .frame import Frame, Stroke
 from .scene import Scene, _readonly
 from .styles import RGB, ColourLike, _count, _flag, _number, rgb
@@ -24,7 +25,8 @@ class AdapterInfo:
     """The GPU adapter a renderer runs on.
 
     ``device_type`` is e.g. ``"Cpu"`` for lavapipe/llvmpipe; ``max_texture_side`` is the
-    largest image side the device accepts, in pixels.
+    largest image side the device accepts, in pixels, and ``max_buffer_bytes`` its largest
+    buffer: an image (4 bytes a pixel) is read back through one, so it bounds width × height.
     """
 
     name: str
@@ -33,6 +35,7 @@ class AdapterInfo:
     driver_info: str
     device_type: str
     max_texture_side: int
+    max_buffer_bytes: int
 
     @property
     def is_software(self) -> bool:
@@ -240,10 +243,14 @@ def _options(
 ) -> tuple[Any, ...]:
     """Coerced renderer options, checked by the core (ranges and the device limit)."""
     for name, value in (("width", width), ("height", height)):
-        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value <= 0:
+        if _count(name, value) == 0:
             raise ValueError(f"{name} must be a positive number of pixels, got {value!r}")
     if isinstance(depth_bias, bool) or not isinstance(depth_bias, (int, np.integer)):
-        raise ValueError(f"depth_bias must be an integer, got {depth_bias!r}")
+        raise _type_error("depth_bias", "an integer", depth_bias)
+    if not -(2**31) <= depth_bias < 2**31:
+        raise ValueError(
+            f"depth_bias must be an integer in [-2^31, 2^31), got {float(depth_bias):g}"
+        )
     options = (
         _count("width", width),
         _count("height", height),

@@ -6,16 +6,20 @@ several times but uploads it to the GPU once.
 
 from __future__ import annotations
 
+import io
 import os
+import re
+import sys
 from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Optional
 
 import numpy as np
 
 from . import _ukiyoe
+from .errors import InputTypeError, _g, _type_error
 from .styles import (
     RGB,
     ColourLike,
@@ -23,7 +27,10 @@ from .styles import (
     Flat,
     LineStyle,
     Noise,
+    _f32_rows,
+    _flag,
     _number,
+    _numbers,
     check_fill,
     rgb,
 )
@@ -41,42 +48,93 @@ MESH_SUFFIXES = (".obj", ".ply", ".stl", ".off", ".glb", ".gltf")
 DEFAULT_COLOUR: RGB = (0.17, 0.30, 0.49)
 
 
+def _array(name: str, value: Any, expected: str, kinds: str) -> np.ndarray:
+    """``np.asarray(value)``, whose dtype kind must be one of ``kinds`` (numpy's letters).
+
+    InputTypeError for a scalar or another element type, ValueError for ragged nesting.
+    """
+    try:
+        array = np.asarray(value)
+    except ValueError:  # nested sequences of unequal lengths
+        raise ValueError(
+            f"{name} must be {expected}, got a ragged {type(value).__name__}"
+        ) from None
+    if array.ndim == 0:
+        raise _type_error(name, expected, value)
+    if array.dtype.kind not in kinds:
+        element = _ELEMENT_NAMES.get(array.dtype.kind, array.dtype.name)
+        raise InputTypeError(f"{name} must be {expected}, got {array.shape} {element}")
+    return array
+
+
+_ELEMENT_NAMES = {"U": "str", "S": "bytes", "O": "object", "b": "bool", "c": "complex"}
+"""User-facing names of the numpy dtype kinds that are not numbers."""
+
+
 def _positions(value: Any, name: str = "positions") -> np.ndarray:
-    """An ``(n, 3) float32`` C-contiguous copy-if-needed of ``value``; ValueError otherwise."""
-    array = np.asarray(value)
-    if (
-        array.ndim != 2
-        or array.shape[1] != 3
-        or not (np.issubdtype(array.dtype, np.floating) or np.issubdtype(array.dtype, np.integer))
-    ):
-        raise ValueError(f"{name} must be (n, 3) float, got {array.shape} {array.dtype}")
+    """An ``(n, 3) float32`` C-contiguous copy-if-needed of ``value``.
+
+    InputTypeError for elements that are not real numbers, ValueError for another shape or
+    a coordinate that is not finite or beyond what float32 holds.
+    """
+    expected = "(n, 3) float"
+    array = _array(name, value, expected, "fiu")
+    if array.ndim != 2 or array.shape[1] != 3:
+        raise ValueError(f"{name} must be {expected}, got {array.shape} {array.dtype}")
+    if array.dtype != np.float32:
+        _f32_rows(name, array.astype(np.float64, copy=False))
     array = np.ascontiguousarray(array, dtype=np.float32)
     finite = np.isfinite(array)
     if not np.all(finite):
         row = int(np.argwhere(~finite)[0][0])
-        raise ValueError(f"{name} must be finite, but row {row} is {array[row].tolist()}")
+        shown = ", ".join(_g(c) for c in array[row].tolist())
+        raise ValueError(f"{name} must be finite, but row {row} is ({shown})")
     return array
 
 
 def _faces(value: Any, vertex_count: int) -> np.ndarray:
-    """An ``(m, 3) uint32`` C-contiguous array of vertex indices; ValueError otherwise."""
-    array = np.asarray(value)
-    if array.ndim != 2 or array.shape[1] != 3 or not np.issubdtype(array.dtype, np.integer):
-        raise ValueError(f"faces must be (m, 3) int, got {array.shape} {array.dtype}")
-    if array.size and (int(array.min()) < 0 or int(array.max()) >= vertex_count):
-        bad = int(array.min()) if int(array.min()) < 0 else int(array.max())
-        raise ValueError(f"faces must index vertices 0 to {vertex_count - 1}, got index {bad}")
+    """An ``(m, 3) uint32`` C-contiguous array of vertex indices (an empty input gives
+    ``(0, 3)``). InputTypeError for elements that are not integers, ValueError for another
+    shape or an index that names no vertex, giving the index, its face and the vertex
+    count."""
+    expected = "(m, 3) int"
+    try:
+        array = np.asarray(value)
+    except ValueError:
+        raise ValueError(f"faces must be {expected}, got a ragged {type(value).__name__}") from None
+    if array.ndim == 0:
+        raise _type_error("faces", expected, value)
+    if array.size == 0 and (array.shape == (0,) or array.shape == (0, 3)):
+        return np.zeros((0, 3), dtype=np.uint32)
+    array = _array("faces", array, expected, "iu")
+    if array.ndim != 2 or array.shape[1] != 3:
+        raise ValueError(f"faces must be {expected}, got {array.shape} {array.dtype}")
+    if int(array.min()) < 0 or int(array.max()) >= vertex_count:
+        bad = (array < 0) | (array >= vertex_count)
+        row, column = (int(i) for i in np.argwhere(bad)[0])
+        raise ValueError(
+            f"faces must index vertices 0 to {vertex_count - 1} (there are {vertex_count} "
+            f"vertices), got index {int(array[row, column])} in face {row}"
+        )
     return np.ascontiguousarray(array, dtype=np.uint32)
 
 
-def _matrix_rows(value: Any) -> tuple[float, ...]:
-    """A 4x4 transform as 16 row-major floats; ValueError unless finite and 4x4."""
-    array = np.asarray(value, dtype=np.float64)
-    if array.shape != (4, 4):
-        raise ValueError(f"transform must be a 4x4 matrix, got shape {array.shape}")
-    if not np.all(np.isfinite(array)):
-        raise ValueError("transform must be finite")
-    return tuple(float(v) for v in array.ravel())
+def _transform(value: Any, name: str = "transform") -> np.ndarray:
+    """A read-only ``(4, 4) float64`` copy of an object-to-world transform.
+
+    InputTypeError for anything but numbers, ValueError for another shape, a non-finite
+    entry (or one beyond float32) or a matrix that is not invertible.
+    """
+    array = _numbers(name, value, "a 4x4 matrix of numbers", (4, 4))
+    _f32_rows(name, array)
+    # The core's rule (camera::validate_transform), so that it has one home.
+    _ukiyoe.validate_transform(tuple(array.astype(np.float32).ravel().tolist()))
+    return _readonly(array)
+
+
+def _matrix_rows(transform: np.ndarray) -> tuple[float, ...]:
+    """A checked 4x4 transform (see :func:`_transform`) as 16 row-major floats."""
+    return tuple(float(v) for v in transform.ravel())
 
 
 def _readonly(array: np.ndarray) -> np.ndarray:
@@ -99,32 +157,26 @@ class Mesh:
     def __init__(self, positions: Any, faces: Any) -> None:
         points = _positions(positions)
         if len(points) == 0:
-            raise ValueError("mesh has no vertices")
+            raise ValueError("positions is empty: the mesh has no vertices")
         triangles = _faces(faces, len(points))
         if len(triangles) == 0:
-            raise ValueError("mesh has no triangles")
+            raise ValueError("faces is empty: the mesh has no triangles")
         self._native = _ukiyoe.Mesh(points, triangles)
 
     @classmethod
-    def from_trimesh(cls, mesh: trimesh.Trimesh) -> Mesh:
-        """A mesh from a ``trimesh.Trimesh``'s vertices and faces."""
-        return cls(mesh.vertices, mesh.faces)
+    def from_trimesh(cls, mesh: trimesh.Trimesh | trimesh.Scene) -> Mesh:
+        """A mesh from a ``trimesh.Trimesh``'s vertices and faces, or from every geometry of
+        a ``trimesh.Scene`` merged in world space."""
+        parts = _trimesh_parts(mesh, "mesh")
+        if parts is None:
+            raise _type_error("mesh", "a trimesh.Trimesh or trimesh.Scene", mesh)
+        return _merged(parts)
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> Mesh:
         """The one mesh of a file, all its parts merged in world space (see
         :func:`load_meshes` to keep them apart)."""
-        parts = load_meshes(path)
-        if len(parts) == 1 and np.array_equal(parts[0][1], np.eye(4)):
-            return parts[0][0]
-        positions, faces, offset = [], [], 0
-        for mesh, transform, _ in parts:
-            points = mesh.positions.astype(np.float64)
-            moved = points @ transform[:3, :3].T + transform[:3, 3]
-            positions.append(moved)
-            faces.append(mesh.triangles.astype(np.int64) + offset)
-            offset += len(points)
-        return cls(np.concatenate(positions), np.concatenate(faces))
+        return _merged(load_meshes(path))
 
     @property
     def id(self) -> int:
@@ -207,42 +259,160 @@ class Mesh:
         )
 
 
-def load_meshes(
-    path: str | os.PathLike[str],
-) -> list[tuple[Mesh, np.ndarray, RGB | None]]:
+Part = tuple[Mesh, np.ndarray, Optional[RGB]]
+"""One geometry instance: its mesh, its 4x4 object-to-world transform and its colour."""
+
+
+def _merged(parts: list[Part]) -> Mesh:
+    """The parts as one mesh in world space (the one part itself when it is not moved)."""
+    if len(parts) == 1 and np.array_equal(parts[0][1], np.eye(4)):
+        return parts[0][0]
+    positions, faces, offset = [], [], 0
+    for mesh, transform, _ in parts:
+        points = mesh.positions.astype(np.float64)
+        moved = points @ transform[:3, :3].T + transform[:3, 3]
+        positions.append(moved)
+        faces.append(mesh.triangles.astype(np.int64) + offset)
+        offset += len(points)
+    return Mesh(np.concatenate(positions), np.concatenate(faces))
+
+
+def load_meshes(path: str | os.PathLike[str]) -> list[Part]:
     """Reads a mesh file (OBJ, PLY, STL, OFF, GLB or GLTF) through trimesh.
 
     Returns one ``(mesh, transform, colour)`` per geometry instance in the file, in the file's
     order: ``transform`` is the 4x4 object-to-world matrix of the file's scene graph and
-    ``colour`` the material's main colour, or None. FileNotFoundError for a missing file,
-    ValueError for an unsupported, corrupt or empty one.
+    ``colour`` the material's main colour, or None. Text that is not UTF-8 (e.g. a Latin-1
+    comment) is read as Latin-1. FileNotFoundError for a missing file, ValueError for a
+    directory or an unsupported, corrupt or empty file.
     """
     import trimesh
 
+    if not isinstance(path, (str, os.PathLike)):
+        raise _type_error("path", "a file path", path)
     file = Path(path)
-    if not file.is_file():
-        raise FileNotFoundError(f"no such mesh file: {file}")
     suffix = file.suffix.lower()
+    if file.is_dir():
+        raise ValueError(
+            f"{file} is a directory, expected a mesh file ({', '.join(MESH_SUFFIXES)})"
+        )
+    if not file.exists():
+        raise FileNotFoundError(f"no such mesh file: {file}")
+    if not file.is_file():
+        raise ValueError(f"{file} is not a regular file, expected a mesh file")
     if suffix not in MESH_SUFFIXES:
         raise ValueError(
             f"unsupported mesh file type {suffix or '(none)'!r} for {file}; "
             f"expected one of {', '.join(MESH_SUFFIXES)}"
         )
+    data = file.read_bytes()
+    if not data.strip():
+        raise ValueError(f"{file} is empty, expected a mesh")
     try:
-        loaded = trimesh.load_scene(file, process=False)
+        loaded = trimesh.load_scene(
+            io.BytesIO(_utf8_source(data, suffix)),
+            file_type=suffix[1:],
+            resolver=_resolver(file),
+            process=False,
+        )
     except Exception as error:  # trimesh raises many types for bad files
-        raise ValueError(f"cannot read {file}: {error}") from error
+        raise ValueError(f"cannot read {file}: {_load_failure(error, suffix)}") from error
+    parts = _trimesh_parts(loaded, str(file))
+    assert parts is not None  # load_scene returns a trimesh.Scene
+    return parts
+
+
+def _trimesh_parts(source: Any, origin: str) -> list[Part] | None:
+    """The parts of a ``trimesh.Scene`` (each geometry instance with its scene-graph
+    transform and material colour) or of a ``trimesh.Trimesh`` (or anything else with
+    ``vertices`` and ``faces``); None for anything else.
+
+    ``origin`` names the source in messages. ValueError when nothing has triangles.
+    """
+    trimesh = sys.modules.get("trimesh")  # a trimesh object means trimesh is imported
+    if trimesh is None or not isinstance(source, trimesh.Scene):
+        if hasattr(source, "vertices") and hasattr(source, "faces"):
+            return [(_mesh_of(source, origin), np.eye(4), None)]
+        return None
     result = []
-    for node in loaded.graph.nodes_geometry:
-        transform, geometry_name = loaded.graph[node]
-        geometry = loaded.geometry.get(geometry_name)
+    for node in source.graph.nodes_geometry:
+        transform, geometry_name = source.graph[node]
+        geometry = source.geometry.get(geometry_name)
         if not isinstance(geometry, trimesh.Trimesh) or len(geometry.faces) == 0:
             continue
-        mesh = Mesh(geometry.vertices, geometry.faces)
-        result.append((mesh, np.asarray(transform, dtype=np.float64), _material_colour(geometry)))
+        try:
+            place = _transform(transform, f"{origin}, transform of node {node!r}")
+        except ValueError:
+            if np.all(np.isfinite(transform)):
+                continue  # scaled to nothing (how some files hide a part): nothing to draw
+            raise
+        mesh = _mesh_of(geometry, f"{origin}, geometry {geometry_name!r}")
+        result.append((mesh, place, _material_colour(geometry)))
     if not result:
-        raise ValueError(f"{file} holds no triangles")
+        raise ValueError(f"{origin} holds no triangles")
     return result
+
+
+def _mesh_of(geometry: Any, origin: str) -> Mesh:
+    """A trimesh geometry's mesh; its checks' messages say where it came from."""
+    try:
+        return Mesh(geometry.vertices, geometry.faces)
+    except ValueError as error:
+        raise type(error)(f"{origin}: {error}") from None
+
+
+def _utf8(data: bytes) -> bytes:
+    """Text as UTF-8 without a byte-order mark: as it is when it is UTF-8, else read as
+    Latin-1 (which decodes any bytes), so trimesh never has to guess an encoding."""
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        return data.decode("latin-1").encode("utf-8")
+    return text[1:].encode("utf-8") if text.startswith("\ufeff") else data
+
+
+def _utf8_source(data: bytes, suffix: str) -> bytes:
+    """A mesh file's bytes with its text parts as UTF-8 (binary parts are left alone)."""
+    if suffix in (".obj", ".off", ".gltf"):
+        return _utf8(data)
+    if suffix == ".ply":  # an ASCII header, then ASCII or binary data
+        end = data.find(b"end_header")
+        return _utf8(data[:end]) + data[end:] if end > 0 else data
+    if suffix == ".stl":
+        # trimesh's test: binary when the 84-byte header's face count gives the length.
+        binary = len(data) >= 84 and len(data) - 84 == 50 * int.from_bytes(data[80:84], "little")
+        return data if binary else _utf8(data)
+    return data
+
+
+def _resolver(file: Path) -> Any:
+    """trimesh's resolver for the files ``file`` names (an OBJ's MTL, a glTF's buffers),
+    reading material libraries as UTF-8 or Latin-1 like the file itself."""
+    import trimesh
+
+    class Utf8Resolver(trimesh.resolvers.FilePathResolver):
+        def get(self, name: str) -> bytes:
+            data = super().get(name)
+            return _utf8(data) if str(name).lower().endswith(".mtl") else data
+
+    return Utf8Resolver(str(file))
+
+
+_OUT_OF_BOUNDS = re.compile(r"index (-?\d+) is out of bounds for axis 0 with size (\d+)")
+
+
+def _load_failure(error: Exception, suffix: str) -> str:
+    """What went wrong reading a file, in the file's terms where trimesh's are numpy's."""
+    found = _OUT_OF_BOUNDS.fullmatch(str(error))
+    if isinstance(error, IndexError) and found and suffix == ".obj":
+        # trimesh indexes the vertices with the faces' (0-based) indices and numpy fails.
+        index, count = int(found[1]), int(found[2])
+        given = f"vertex {index + 1}" if index >= 0 else "a relative index before vertex 1"
+        return f"faces must name vertices 1 to {count} (the file has {count} vertices), got {given}"
+    if isinstance(error, (KeyError, IndexError, TypeError, AttributeError)):
+        # trimesh's own words would be a bare key or a note about its internals
+        return f"the file is malformed ({type(error).__name__}: {error})"
+    return str(error) or type(error).__name__
 
 
 def _material_colour(geometry: trimesh.Trimesh) -> RGB | None:
@@ -294,20 +464,19 @@ class SceneObject:
 
     def __setattr__(self, name: str, value: Any) -> None:
         if name == "mesh" and not isinstance(value, Mesh):
-            raise ValueError(f"mesh must be a ukiyoe.Mesh, got {type(value).__name__}")
+            raise _type_error("mesh", "a ukiyoe.Mesh", value)
         if name == "transform":
-            _matrix_rows(value)
-            value = _readonly(np.array(value, dtype=np.float64))
+            value = _transform(value)
         elif name == "colour":
             value = rgb(value, "colour")
         elif name == "fill":
             value = check_fill(value)
         elif name == "noise" and not isinstance(value, Noise):
-            raise ValueError(f"noise must be a Noise, got {type(value).__name__}")
+            raise _type_error("noise", "a ukiyoe.Noise", value)
         elif name == "lines" and not isinstance(value, LineStyle):
-            raise ValueError(f"lines must be a LineStyle, got {type(value).__name__}")
+            raise _type_error("lines", "a ukiyoe.LineStyle", value)
         elif name == "visible":
-            value = bool(value)
+            value = _flag("visible", value)
         elif name == "name":
             value = str(value)
         object.__setattr__(self, name, value)
@@ -330,8 +499,9 @@ class SceneObject:
 class Light:
     """A point light for the bokashi fills.
 
-    ``strength`` is s in the paper's eq. 8 and 10, which falls off with the squared distance;
-    None gives full strength at the scene's centre (the squared distance to it).
+    ``strength`` is s in the paper's eq. 8 and 10, which falls off with the squared distance:
+    at least 0, in squared scene units, so any size a float32 holds; None gives full strength
+    at the scene's centre (the squared distance to it).
     """
 
     position: tuple[float, float, float]
@@ -344,7 +514,7 @@ class Light:
         if self.strength is not None:
             strength = _number("light strength", self.strength)
             if strength < 0:
-                raise ValueError(f"light strength must be at least 0, got {strength}")
+                raise ValueError(f"light strength must be at least 0, got {_g(strength)}")
             object.__setattr__(self, "strength", strength)
 
 
@@ -399,13 +569,13 @@ class Scene:
 
         ``source`` is a file path (see :func:`load_meshes`; a file with several geometries
         becomes several objects, each with its transform from the file), a :class:`Mesh`, a
-        ``trimesh.Trimesh`` or a ``(positions, faces)`` pair. ``transform`` (4x4) places
-        the objects in the world, applied after the file's own transforms. ``colour``
-        defaults to the file's material colour, else Prussian blue.
+        ``trimesh.Trimesh``, a ``trimesh.Scene`` (like a file) or a ``(positions, faces)``
+        pair. ``transform`` (4x4, finite and invertible) places the objects in the world,
+        applied after the file's own transforms. ``colour`` defaults to the file's material
+        colour, else Prussian blue.
         """
+        place = np.eye(4) if transform is None else _transform(transform)
         parts = self._parts(source)
-        place = np.eye(4) if transform is None else np.asarray(transform, dtype=np.float64)
-        _matrix_rows(place)
         added = []
         for index, (mesh, own, file_colour) in enumerate(parts):
             label = name if name is not None else _default_name(source)
@@ -426,23 +596,25 @@ class Scene:
         return added
 
     @staticmethod
-    def _parts(source: Any) -> list[tuple[Mesh, np.ndarray, RGB | None]]:
+    def _parts(source: Any) -> list[Part]:
         if isinstance(source, Mesh):
             return [(source, np.eye(4), None)]
         if isinstance(source, (str, os.PathLike)):
             return load_meshes(source)
         if isinstance(source, tuple) and len(source) == 2:
             return [(Mesh(*source), np.eye(4), None)]
-        if hasattr(source, "vertices") and hasattr(source, "faces"):
-            return [(Mesh(source.vertices, source.faces), np.eye(4), None)]
-        raise ValueError(
-            "source must be a file path, a ukiyoe.Mesh, a trimesh.Trimesh or "
-            f"(positions, faces), got {type(source).__name__}"
-        )
+        parts = _trimesh_parts(source, "source")
+        if parts is None:
+            raise _type_error(
+                "source",
+                "a file path, a ukiyoe.Mesh, a trimesh.Trimesh or Scene or (positions, faces)",
+                source,
+            )
+        return parts
 
     def add_light(self, position: Any, strength: float | None = None) -> Light:
         """Adds a point light (see :class:`Light`) and returns it."""
-        light = Light(tuple(position), strength)
+        light = Light(position, strength)
         self.lights.append(light)
         return light
 

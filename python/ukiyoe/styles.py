@@ -1,7 +1,8 @@
 """How objects look: colour blocks (fills, noise) and keyblocks (lines), and named presets.
 
 Every style is a frozen dataclass, checked when it is made: types here, ranges by the core (so
-Python and Rust accept exactly the same values). A bad value raises ``ValueError`` naming the
+Python and Rust accept exactly the same values). A bad value raises ``ValueError`` and a wrong
+type :class:`ukiyoe.errors.InputTypeError` (a ``TypeError`` and a ``ValueError``), naming the
 parameter, what was expected and what was given.
 """
 
@@ -17,6 +18,7 @@ from typing import TYPE_CHECKING, Any, Union
 import numpy as np
 
 from . import _ukiyoe
+from .errors import InputTypeError, _g, _type_error
 
 if TYPE_CHECKING:
     from .scene import Scene
@@ -46,12 +48,46 @@ ColourLike = Union[RGB, Sequence[float], np.ndarray, str]
 
 _U32_MAX = 2**32 - 1
 
+_F32_MAX = float(np.finfo(np.float32).max)
+"""The largest magnitude the core's 32-bit floats hold; a number beyond it would be inf."""
+
+
+def _numbers(name: str, value: Any, expected: str, shape: tuple[int, ...]) -> np.ndarray:
+    """``value`` as a ``float64`` array of ``shape``: InputTypeError for text or anything
+    that is not numbers, ValueError for another shape."""
+    if isinstance(value, (str, bytes)):
+        raise _type_error(name, expected, value)
+    try:
+        array = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise _type_error(name, expected, value) from None
+    if array.ndim == 0:
+        raise _type_error(name, expected, value)
+    if array.shape != shape:
+        raise ValueError(f"{name} must be {expected}, got shape {array.shape}")
+    return array
+
+
+def _f32_rows(name: str, rows: np.ndarray) -> None:
+    """ValueError naming the first row of ``rows`` (a 2-d float array) with an entry that is
+    not finite or beyond what a 32-bit float holds."""
+    with np.errstate(all="ignore"):
+        good = np.abs(rows) <= _F32_MAX  # False for NaN too
+    if not np.all(good):
+        row = int(np.argwhere(~good)[0][0])
+        shown = ", ".join(_g(c) for c in rows[row].tolist())
+        raise ValueError(
+            f"{name} must be finite and at most {_g(_F32_MAX)} in magnitude, "
+            f"but row {row} is ({shown})"
+        )
+
 
 def rgb(value: ColourLike, name: str = "colour") -> RGB:
     """Returns ``value`` as an ``(r, g, b)`` tuple of floats in [0, 1].
 
     Accepts a sequence of three numbers in [0, 1] or a hex string ``"#rrggbb"``.
     """
+    expected = "(r, g, b) in [0, 1] or '#rrggbb'"
     if isinstance(value, str):
         text = value.strip()
         digits = text[1:] if text.startswith("#") else text
@@ -59,47 +95,51 @@ def rgb(value: ColourLike, name: str = "colour") -> RGB:
             raise ValueError(f"{name} must be '#rrggbb' or (r, g, b) in [0, 1], got {value!r}")
         r, g, b = (int(digits[i : i + 2], 16) / 255.0 for i in (0, 2, 4))
         return (r, g, b)
-    try:
-        array = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError(
-            f"{name} must be (r, g, b) in [0, 1] or '#rrggbb', got {value!r}"
-        ) from None
-    if array.shape != (3,):
-        raise ValueError(
-            f"{name} must be (r, g, b) in [0, 1] or '#rrggbb', got shape {array.shape}"
-        )
+    array = _numbers(name, value, expected, (3,))
     if not (np.all(np.isfinite(array)) and np.all(array >= 0.0) and np.all(array <= 1.0)):
-        raise ValueError(f"{name} components must be in [0, 1], got {tuple(array.tolist())}")
+        shown = ", ".join(_g(c) for c in array.tolist())
+        raise ValueError(f"{name} components must be in [0, 1], got ({shown})")
     r, g, b = (float(c) for c in array)
     return (r, g, b)
 
 
 def _number(name: str, value: Any) -> float:
-    """A finite real number as float; ranges are the core's to check."""
+    """A finite real number that a 32-bit float holds, as float; ranges are the core's to
+    check. InputTypeError for a non-number (bools included), ValueError for NaN, inf or a
+    magnitude beyond :data:`_F32_MAX`."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{name} must be a number, got {type(value).__name__} {value!r}")
-    result = float(value)
+        raise _type_error(name, "a number", value)
+    try:
+        result = float(value)
+    except OverflowError:  # an int too large for any float
+        raise ValueError(
+            f"{name} must be a finite number of magnitude at most {_g(_F32_MAX)}, "
+            f"got an integer of about 10^{int(math.log10(abs(value)))}"
+        ) from None
     if not math.isfinite(result):
         raise ValueError(f"{name} must be a finite number, got {result}")
+    if abs(result) > _F32_MAX:
+        raise ValueError(
+            f"{name} must be a finite number of magnitude at most {_g(_F32_MAX)}, got {_g(result)}"
+        )
     return result
 
 
 def _count(name: str, value: Any) -> int:
     """A non-negative integer that fits in 32 bits."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise ValueError(
-            f"{name} must be a non-negative integer, got {type(value).__name__} {value!r}"
-        )
+        raise _type_error(name, "a non-negative integer", value)
     result = int(value)
-    if not 0 <= result <= _U32_MAX:
+    if result < 0:
         raise ValueError(f"{name} must be a non-negative integer, got {result}")
+    if result > _U32_MAX:
+        raise ValueError(f"{name} must be an integer of at most {_U32_MAX}, got {result}")
     return result
 
 
 def _flag(name: str, value: Any) -> bool:
     if not isinstance(value, (bool, np.bool_)):
-        raise ValueError(f"{name} must be True or False, got {value!r}")
+        raise _type_error(name, "True or False", value)
     return bool(value)
 
 
@@ -147,16 +187,7 @@ class Texture:
     __slots__ = ("_rgba",)
 
     def __init__(self, rgba: Any) -> None:
-        array = np.asarray(rgba)
-        if array.ndim != 3 or array.shape[2] != 4 or array.dtype != np.uint8:
-            raise ValueError(
-                f"texture must be (h, w, 4) uint8 RGBA, got {array.shape} {array.dtype}"
-            )
-        if array.shape[0] == 0 or array.shape[1] == 0:
-            raise ValueError(f"texture must not be empty, got shape {array.shape}")
-        array = np.ascontiguousarray(array).copy()
-        array.flags.writeable = False
-        self._rgba = array
+        self._rgba = _rgba("texture", rgba)
 
     @property
     def rgba(self) -> np.ndarray:
@@ -176,8 +207,38 @@ class Texture:
         return f"Texture({w}x{h})"
 
 
+def _rgba(name: str, value: Any) -> np.ndarray:
+    """A read-only ``(h, w, 4) uint8`` copy of ``value``: InputTypeError for another dtype,
+    ValueError for another shape or an empty image."""
+    expected = "(h, w, 4) uint8 RGBA"
+    try:
+        array = np.asarray(value)
+    except ValueError:  # ragged nested lists
+        raise ValueError(
+            f"{name} must be {expected}, got a ragged {type(value).__name__}"
+        ) from None
+    if array.dtype != np.uint8:
+        if array.ndim == 0 or array.dtype.kind not in "iuf":
+            raise _type_error(name, expected, value)
+        raise InputTypeError(
+            f"{name} must be {expected}, got {array.shape} {array.dtype} "
+            "(convert with .astype(np.uint8))"
+        )
+    if array.ndim != 3 or array.shape[2] != 4:
+        raise ValueError(f"{name} must be {expected}, got {array.shape} {array.dtype}")
+    if array.shape[0] == 0 or array.shape[1] == 0:
+        raise ValueError(f"{name} must not be empty, got shape {array.shape}")
+    array = np.ascontiguousarray(array).copy()
+    array.flags.writeable = False
+    return array
+
+
 def _texture(name: str, value: Any) -> Texture:
-    return value if isinstance(value, Texture) else Texture(value)
+    if isinstance(value, Texture):
+        return value
+    texture = Texture.__new__(Texture)
+    texture._rgba = _rgba(name, value)
+    return texture
 
 
 def _check_fill(desc: tuple[Any, ...]) -> None:
@@ -230,6 +291,9 @@ class Pattern:
         motif = self.motif
         if isinstance(motif, str):
             motif = BuiltinPattern.from_name(motif)
+        elif not isinstance(motif, (BuiltinPattern, Texture, np.ndarray, Sequence)):
+            expected = "a BuiltinPattern, its name, a Texture or (h, w, 4) uint8 RGBA"
+            raise _type_error("motif", expected, motif)
         elif not isinstance(motif, BuiltinPattern):
             motif = _texture("motif", motif)
         _set(self, "motif", motif)
@@ -290,7 +354,7 @@ class Bokashi2:
         shade = rgb(self.shade, "bokashi shade")
         _set(self, "shade", shade)
         if not isinstance(self.shading, Shading):
-            raise ValueError(f"shading must be a Shading, got {self.shading!r}")
+            raise _type_error("shading", "a ukiyoe.Shading (e.g. Shading.PHONG)", self.shading)
         _set(self, "_desc", ("bokashi2", self.shading.value, shade))
 
     def _native(self) -> tuple[Any, ...]:
@@ -304,11 +368,9 @@ _FILLS = (Flat, Pattern, Bokashi1, Bokashi2)
 
 
 def check_fill(value: Any) -> Fill:
-    """Returns ``value`` if it is a fill, else raises ValueError."""
+    """Returns ``value`` if it is a fill, else raises InputTypeError."""
     if not isinstance(value, _FILLS):
-        raise ValueError(
-            f"fill must be Flat, Pattern, Bokashi1 or Bokashi2, got {type(value).__name__}"
-        )
+        raise _type_error("fill", "Flat, Pattern, Bokashi1 or Bokashi2", value)
     return value
 
 

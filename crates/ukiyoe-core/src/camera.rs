@@ -7,7 +7,7 @@
 //! wgpu's: depth in `[0, w]`.
 
 use glam::camera::rh::{proj::directx, view::look_at_mat4};
-use glam::{Mat4, Vec2, Vec3, Vec4, Vec4Swizzles};
+use glam::{Mat3, Mat4, Vec2, Vec3, Vec4, Vec4Swizzles};
 
 use crate::error::{check_range, Error, Result};
 
@@ -191,13 +191,27 @@ impl Camera {
     }
 }
 
+/// How flat an object transform may squash a unit cube, as its volume over the product of its
+/// axes' lengths (1 for any rotation and scale, 0 for a projection onto a plane): scale-free,
+/// so objects of any size are accepted and only those flattened to nothing are not.
+pub const MIN_TRANSFORM_SHAPE: f32 = 1e-6;
+
 /// Checks that an object transform is finite and invertible.
 pub fn validate_transform(transform: &Mat4) -> Result<()> {
-    let det = transform.determinant();
-    if !transform.is_finite() || det.abs() < 1e-12 || !det.is_finite() {
+    if !transform.is_finite() {
         return Err(Error::param(
             "transform",
-            format!("{transform:?}"),
+            "a matrix with a non-finite entry",
+            "a finite, invertible 4×4 matrix",
+        ));
+    }
+    let axes = Mat3::from_mat4(*transform);
+    let lengths = axes.x_axis.length() * axes.y_axis.length() * axes.z_axis.length();
+    let shape = axes.determinant().abs() / lengths;
+    if shape.is_nan() || shape < MIN_TRANSFORM_SHAPE || transform.determinant() == 0.0 {
+        return Err(Error::param(
+            "transform",
+            "a singular matrix (it flattens the object; to hide an object, make it invisible)",
             "a finite, invertible 4×4 matrix",
         ));
     }

@@ -69,8 +69,44 @@ pub(crate) fn check_range(name: &'static str, value: f32, lo: f32, hi: f32) -> R
     } else {
         Err(Error::param(
             name,
-            value,
-            format!("a number in [{lo}, {hi}]"),
+            number(value.into()),
+            format!("a number in [{}, {}]", number(lo.into()), number(hi.into())),
         ))
+    }
+}
+
+/// A number as a person writes it: plain when of everyday size, else in scientific notation
+/// with at most 6 significant digits (never the 40 digits of an f32's exact value).
+pub fn number(value: f64) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 || !value.is_finite() || (1e-4..1e7).contains(&magnitude) {
+        let plain = format!("{value:.6}");
+        let plain = plain.trim_end_matches('0').trim_end_matches('.');
+        if value.is_finite() {
+            plain.to_string()
+        } else {
+            value.to_string()
+        }
+    } else {
+        let e = format!("{value:.5e}");
+        let (mantissa, exponent) = e.split_once('e').unwrap_or((&e, "0"));
+        let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+        format!("{mantissa}e{exponent}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::number;
+
+    #[test]
+    fn numbers_read_as_a_person_writes_them() {
+        assert_eq!(number(0.0), "0");
+        assert_eq!(number(2.5), "2.5");
+        assert_eq!(number(-1e6), "-1000000");
+        assert_eq!(number(f32::MAX.into()), "3.40282e38");
+        assert_eq!(number(1e-12), "1e-12");
+        assert_eq!(number(f64::NAN), "NaN");
+        assert_eq!(number(f64::INFINITY), "inf");
     }
 }

@@ -7,10 +7,15 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use glam::Vec3;
 
 use crate::edges::EdgeGraph;
-use crate::error::{Error, Result};
+use crate::error::{number, Error, Result};
 use crate::repair::{self, Repairs};
 
 static NEXT_MESH_ID: AtomicU64 = AtomicU64::new(1);
+
+/// The smallest and largest mesh radius drawn: light strengths (squared units) and face
+/// normals must stay within f32 for everything derived from the scene.
+pub const MIN_RADIUS: f32 = 1e-15;
+pub const MAX_RADIUS: f32 = 1e15;
 
 /// A welded, validated triangle mesh with its edge graph. Immutable once built, so GPU copies
 /// can be keyed by [`Mesh::id`].
@@ -63,8 +68,9 @@ impl Mesh {
         }
 
         let (welded, remap) = weld(positions);
+        // In f64, so that neither tiny nor huge meshes lose their normals to f32 range.
         let normal_of = |t: [u32; 3]| {
-            let [a, b, c] = t.map(|v| welded[v as usize]);
+            let [a, b, c] = t.map(|v| welded[v as usize].as_dvec3());
             (b - a).cross(c - a)
         };
         let mut kept = Vec::with_capacity(triangles.len());
@@ -91,17 +97,30 @@ impl Mesh {
         if flipped_faces > 0 {
             edges = EdgeGraph::build(&kept, welded.len());
         }
-        let normals = kept.iter().map(|&t| normal_of(t).normalize()).collect();
+        let normals = kept
+            .iter()
+            .map(|&t| normal_of(t).normalize().as_vec3())
+            .collect();
 
         let (min, max) = welded.iter().fold(
             (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
             |(lo, hi), &p| (lo.min(p), hi.max(p)),
         );
         let centre = (min + max) * 0.5;
+        // In f64: squared distances of huge meshes overflow f32.
         let radius = welded
             .iter()
-            .map(|p| p.distance(centre))
-            .fold(0.0f32, f32::max);
+            .map(|p| p.as_dvec3().distance(centre.as_dvec3()))
+            .fold(0.0f64, f64::max);
+        if !(f64::from(MIN_RADIUS)..=f64::from(MAX_RADIUS)).contains(&radius) {
+            return Err(Error::mesh(format!(
+                "its radius is {} units; meshes of radius {} to {} units can be drawn \
+                 (scale the positions into that range)",
+                number(radius),
+                number(MIN_RADIUS.into()),
+                number(MAX_RADIUS.into()),
+            )));
+        }
         Ok(Self {
             id: NEXT_MESH_ID.fetch_add(1, Ordering::Relaxed),
             dropped_degenerate,
@@ -115,7 +134,7 @@ impl Mesh {
             face_normals: normals,
             edges,
             centre,
-            radius,
+            radius: radius as f32,
         })
     }
 
@@ -251,5 +270,20 @@ pub(crate) mod tests {
         assert!(Mesh::new(&[], &[[0, 1, 2]]).is_err());
         let err = Mesh::new(&p, &[[0, 0, 1]]).unwrap_err();
         assert!(err.to_string().contains("degenerate"), "{err}");
+    }
+
+    #[test]
+    fn meshes_of_any_drawable_size_keep_their_normals_and_others_are_refused() {
+        let t = [[0, 1, 2]];
+        for scale in [2e-15f32, 1e-9, 1.0, 1e12, 1e15] {
+            let p = [[0., 0., 0.], [scale, 0., 0.], [0., scale, 0.]];
+            let m = Mesh::new(&p, &t).unwrap();
+            assert_eq!(m.face_normals()[0], Vec3::Z, "scale {scale}");
+        }
+        for scale in [1e-17f32, 1e17, 1e30] {
+            let p = [[0., 0., 0.], [scale, 0., 0.], [0., scale, 0.]];
+            let err = Mesh::new(&p, &t).unwrap_err().to_string();
+            assert!(err.contains("radius") && !err.contains("inf"), "{err}");
+        }
     }
 }

@@ -84,7 +84,8 @@ impl Scene {
                     "finite coordinates",
                 ));
             }
-            check_range("light strength", light.strength, 0.0, 1e12)?;
+            // Any strength an f32 holds: it is in squared scene units (eq. 8), so scale-free.
+            check_range("light strength", light.strength, 0.0, f32::MAX)?;
         }
         let mut total_edges = 0u64;
         for object in &self.objects {
@@ -122,6 +123,6 @@ impl Scene {
             .iter()
             .map(|o| o.world_centre().distance(centre) + o.world_radius())
             .fold(0.0f32, f32::max);
-        Some((centre, radius.max(1e-6)))
+        Some((centre, radius.max(f32::MIN_POSITIVE)))
     }
 }

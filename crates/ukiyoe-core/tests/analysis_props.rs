@@ -1,5 +1,10 @@
-//! Property tests of the CPU analysis: random meshes, id images and parameters never panic,
-//! and every output is finite and inside the output image.
+//! Property tests of mesh building and the CPU analysis: random meshes (as broken as the
+//! internet's), id images, parameters and chain memories never panic, and every output is
+//! finite and inside the output image.
+//!
+//! Each property runs 96 cases; a fuzzing campaign sets `UKIYOE_FUZZ_CASES`, e.g.
+//! `UKIYOE_FUZZ_CASES=200000 cargo test --release -p ukiyoe-core --test analysis_props`
+//! (six properties: 1.2 million cases).
 
 use std::sync::Arc;
 
@@ -12,6 +17,7 @@ use ukiyoe_core::lines::{
     analyse, link_traced, max_edge_id, scene_important_edges, trace_visible, LineArt, ObjectEdges,
 };
 use ukiyoe_core::link::Polyline;
+use ukiyoe_core::memory::ChainMemory;
 use ukiyoe_core::mesh::Mesh;
 use ukiyoe_core::params::LineParams;
 use ukiyoe_core::scan::{scan, IdImage};
@@ -173,8 +179,118 @@ fn check_inside(art: &LineArt, output: PixelGrid, scene: &Scene) -> Result<(), T
     Ok(())
 }
 
+/// Cases per property: `UKIYOE_FUZZ_CASES`, else 96.
+fn cases() -> u32 {
+    std::env::var("UKIYOE_FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.trim().parse().ok())
+        .unwrap_or(96)
+}
+
+/// Any f32 a file may hold, with the special values and huge and tiny magnitudes common.
+fn coordinate() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        4 => -1.0f32..1.0,
+        1 => prop::num::f32::ANY,
+        1 => Just(f32::NAN),
+        1 => prop_oneof![Just(1e-30f32), Just(-1e20), Just(3e38), Just(0.0), Just(-0.0)],
+    ]
+}
+
+/// A mesh as broken as they come: any coordinates, any indices (often out of range), faces
+/// repeated, reversed and rotated.
+fn broken_mesh() -> impl Strategy<Value = (Vec<[f32; 3]>, Vec<[u32; 3]>)> {
+    (0usize..16).prop_flat_map(|n| {
+        let index = prop_oneof![8 => 0..(n as u32).max(1), 1 => any::<u32>()];
+        (
+            prop::collection::vec(prop::array::uniform3(coordinate()), n),
+            prop::collection::vec(prop::array::uniform3(index), 0..30),
+            prop::collection::vec((any::<prop::sample::Index>(), 0u8..3), 0..10),
+        )
+            .prop_map(|(p, mut t, copies)| {
+                for (i, how) in copies {
+                    if t.is_empty() {
+                        break;
+                    }
+                    let [a, b, c] = t[i.index(t.len())];
+                    t.push(match how {
+                        0 => [a, b, c],
+                        1 => [a, c, b],
+                        _ => [b, c, a],
+                    });
+                }
+                (p, t)
+            })
+    })
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+    // A random scene has no valid mesh about a third of the time: allow rejects in proportion.
+    #![proptest_config(ProptestConfig {
+        cases: cases(),
+        max_local_rejects: cases().saturating_mul(2).max(65_536),
+        ..ProptestConfig::default()
+    })]
+
+    #[test]
+    fn any_mesh_builds_or_is_refused_and_a_built_one_is_repaired_and_consistent(
+        (positions, triangles) in broken_mesh(),
+    ) {
+        let Ok(mesh) = Mesh::new(&positions, &triangles) else {
+            return Ok(());
+        };
+        let graph = mesh.edges();
+        let tris = mesh.triangles();
+        prop_assert!(!tris.is_empty());
+        prop_assert!(mesh.radius().is_finite() && mesh.centre().is_finite());
+        prop_assert!(mesh.face_normals().iter().all(|n| (n.length() - 1.0).abs() < 1e-3));
+        let mut keys: Vec<[u32; 3]> = tris.iter().map(|t| { let mut k = *t; k.sort_unstable(); k }).collect();
+        keys.sort_unstable();
+        prop_assert!(keys.windows(2).all(|w| w[0] != w[1]), "a repeated face survived");
+        let repairs = mesh.repairs();
+        prop_assert_eq!(
+            tris.len() + mesh.dropped_degenerate() + repairs.duplicate_faces,
+            triangles.len()
+        );
+        for e in graph.edges() {
+            prop_assert!(e.v[0] < e.v[1] && (e.v[1] as usize) < mesh.positions().len());
+            // Without a non-orientable part, every manifold edge is wound alike.
+            if repairs.non_orientable_parts == 0 && e.face_count == 2 {
+                prop_assert!(e.wound_alike, "{e:?}");
+            }
+        }
+        for t in tris {
+            for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+                prop_assert!(graph.vertex_edges(a).iter().any(|&e| graph.edges()[e as usize].other(a) == Some(b)));
+            }
+        }
+    }
+
+    #[test]
+    fn coherent_frames_of_a_moving_camera_stay_inside_the_output(
+        (scene, camera, reference_grid) in scene_and_camera(),
+        turns in prop::collection::vec(-30.0f32..30.0, 1..5),
+        noise in prop::collection::vec((0u32..96, 0u32..72, 0u32..400), 0..30),
+    ) {
+        let mut memory = ChainMemory::default();
+        let (centre, radius) = scene.bounding_sphere().unwrap();
+        for (k, turn) in std::iter::once(0.0).chain(turns).enumerate() {
+            let view = Camera::fit(centre, radius, 10.0 + turn, 20.0 - turn, camera.projection, reference_grid.aspect())
+                .unwrap_or(camera);
+            let edges = scene_important_edges(&scene, &view).unwrap();
+            let ids = reference(&scene, &view, &edges, reference_grid, &noise[..noise.len().min(k * 7)]);
+            let art = analyse(&scene, &view, &edges, &ids, reference_grid, Some(&mut memory), &mut Timings::default())
+                .unwrap();
+            check_inside(&art, reference_grid, &scene)?;
+            let mut ids: Vec<u64> = art.polylines.iter().map(|p| p.id).collect();
+            ids.sort_unstable();
+            prop_assert!(ids.windows(2).all(|w| w[0] < w[1]) && ids.first().is_none_or(|&i| i >= 1));
+            for p in &art.polylines {
+                prop_assert_eq!(p.edge_arc_px.len(), p.edges.len());
+                prop_assert!(p.arc_origin_px.is_finite() && p.edge_arc_px.iter().all(|a| a.is_finite()));
+            }
+        }
+    }
 
     #[test]
     fn analysis_of_drawn_edges_stays_inside_the_output(

@@ -1194,13 +1194,14 @@ fn bad_scenes_and_cameras_are_refused() {
     assert!(r.render_frame(&good, &camera, false).is_ok());
 }
 
-#[test]
-fn a_pattern_larger_than_the_device_allows_is_refused() {
-    let Some(shared) = context() else { return };
-    // A device of its own with the downlevel 2048-texel limit, on a fresh adapter of the same
-    // name (an adapter opens one device).
+/// A device of its own with `limits` (given what the adapter supports), on a fresh adapter of
+/// the shared one's name (an adapter opens one device) and only its backend, so no other API
+/// is started.
+fn device_with_limits(
+    shared: &RenderContext,
+    limits: impl FnOnce(wgpu::Limits) -> wgpu::Limits,
+) -> Arc<RenderContext> {
     let info = shared.adapter().get_info();
-    // Only the shared adapter's backend, so no other API is started for this test.
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
         backends: info.backend.into(),
         ..wgpu::InstanceDescriptor::new_without_display_handle()
@@ -1209,12 +1210,20 @@ fn a_pattern_larger_than_the_device_allows_is_refused() {
         .into_iter()
         .find(|a| a.get_info().name == info.name && a.get_info().backend == info.backend)
         .expect("the shared adapter enumerates again");
+    let required_limits = limits(adapter.limits());
     let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-        required_limits: wgpu::Limits::downlevel_defaults(),
+        required_limits,
         ..Default::default()
     }))
     .unwrap();
-    let small = RenderContext::from_wgpu(instance, adapter, device, queue);
+    RenderContext::from_wgpu(instance, adapter, device, queue)
+}
+
+#[test]
+fn a_pattern_larger_than_the_device_allows_is_refused() {
+    let Some(shared) = context() else { return };
+    // A device with the downlevel 2048-texel limit.
+    let small = device_with_limits(&shared, |_| wgpu::Limits::downlevel_defaults());
     assert_eq!(small.summary().max_texture_side, 2048);
     let mut r = Renderer::with_context(small, options(W, H)).unwrap();
     assert_bad_param(
@@ -1233,6 +1242,24 @@ fn a_pattern_larger_than_the_device_allows_is_refused() {
     scene.objects[1].lines.brush =
         ukiyoe_core::style::Brush::Image(Image::new(1, 3000, vec![0; 3000 * 4]).unwrap());
     assert_bad_param(r.render_frame(&scene, &camera, false), "brush image");
+}
+
+#[test]
+fn an_image_whose_readback_exceeds_the_largest_buffer_is_refused_up_front() {
+    let Some(shared) = context() else { return };
+    // A device whose largest buffer (16 MiB) is below a 4096 × 2048 image's 32 MiB.
+    let small = device_with_limits(&shared, |supported| wgpu::Limits {
+        max_buffer_size: 1 << 24,
+        ..wgpu::Limits::downlevel_defaults().using_resolution(supported)
+    });
+    assert_eq!(small.summary().max_buffer_bytes, 1 << 24);
+    let refused = Renderer::with_context(Arc::clone(&small), options(4096, 2048));
+    assert_bad_param(refused, "width × height");
+    let fits = RenderOptions {
+        reference_scale: 1.0,
+        ..options(2048, 1024)
+    };
+    assert!(Renderer::with_context(small, fits).is_ok());
 }
 
 #[test]

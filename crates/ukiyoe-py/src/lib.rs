@@ -26,7 +26,8 @@ mod _ukiyoe {
     use super::renderer::{list_adapters, validate_render_options, PyRenderer};
     #[pymodule_export]
     use super::scene::{
-        scene_bounds, validate_colour_style, validate_line_style, validate_scene, PyMesh,
+        scene_bounds, validate_colour_style, validate_line_style, validate_scene,
+        validate_transform, PyMesh,
     };
     #[pymodule_export]
     use super::viewer::show;

@@ -40,8 +40,8 @@ pub fn validate_render_options(options: OptionsDesc) -> PyResult<()> {
 }
 
 /// The adapter a renderer runs on: (name, backend, driver, driver_info, device_type,
-/// max_texture_side).
-type AdapterOut = (String, String, String, String, String, u32);
+/// max_texture_side, max_buffer_bytes).
+type AdapterOut = (String, String, String, String, String, u32, u64);
 
 /// One rendered frame: (image (h, w, 4) uint8, ids (h', w') uint32 or None, polylines,
 /// timings as (stage, ms) pairs).
@@ -85,7 +85,7 @@ impl PyRenderer {
         Ok(py.detach(|| self.with(|r| r.set_options(options)))?)
     }
 
-    /// (name, backend, driver, driver_info, device_type, max_texture_side).
+    /// (name, backend, driver, driver_info, device_type, max_texture_side, max_buffer_bytes).
     #[getter]
     fn adapter(&self) -> PyResult<AdapterOut> {
         let a = self.with(|r| Ok(r.adapter().clone()))?;
@@ -96,6 +96,7 @@ impl PyRenderer {
             a.driver_info,
             a.device_type,
             a.max_texture_side,
+            a.max_buffer_bytes,
         ))
     }
 

@@ -7,7 +7,9 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use ukiyoe_core::mesh::Mesh;
 
-use crate::convert::{points3, rows_array, vec3_out, ColourDesc, LineDesc, SceneDesc};
+use crate::convert::{
+    mat4_from_rows, points3, rows_array, vec3_out, ColourDesc, LineDesc, SceneDesc,
+};
 use crate::error::guard;
 
 /// A welded, validated triangle mesh with its edge graph (immutable).
@@ -148,6 +150,15 @@ pub fn validate_colour_style(colour: ColourDesc) -> PyResult<()> {
 pub fn validate_line_style(lines: LineDesc<'_>) -> PyResult<()> {
     let style = lines.into_core()?;
     Ok(guard(|| style.validate())?)
+}
+
+/// Checks an object transform (16 floats, row-major), raising ValueError when it is not
+/// finite and invertible.
+#[pyfunction]
+pub fn validate_transform(rows: [f32; 16]) -> PyResult<()> {
+    Ok(guard(|| {
+        ukiyoe_core::camera::validate_transform(&mat4_from_rows(rows))
+    })?)
 }
 
 /// Checks a whole scene description, raising ValueError naming the first bad part.

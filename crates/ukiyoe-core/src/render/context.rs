@@ -18,6 +18,8 @@ pub struct AdapterSummary {
     pub device_type: String,
     /// The largest texture side the device accepts (the largest output image).
     pub max_texture_side: u32,
+    /// The largest buffer the device accepts, in bytes: an image is read back through one.
+    pub max_buffer_bytes: u64,
 }
 
 /// A device and queue shared by renderers (and by the viewer's surface).
@@ -219,6 +221,7 @@ impl RenderContext {
             driver_info: info.driver_info.clone(),
             device_type: format!("{:?}", info.device_type),
             max_texture_side: device.limits().max_texture_dimension_2d,
+            max_buffer_bytes: device.limits().max_buffer_size,
         };
         let uncaptured = Arc::new(Mutex::new(Vec::new()));
         let lost = Arc::new(Mutex::new(None));
@@ -382,12 +385,18 @@ impl RenderContext {
     }
 }
 
-/// Downlevel-safe limits, raised to the adapter's texture size so large prints are possible.
+/// Downlevel-safe limits, raised to the adapter's texture and buffer sizes so large prints
+/// (and their readback) are possible.
 fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
+    let supported = adapter.limits();
+    let limits = wgpu::Limits {
+        max_buffer_size: supported.max_buffer_size,
+        ..wgpu::Limits::downlevel_defaults().using_resolution(supported)
+    };
     wgpu::DeviceDescriptor {
         label: Some("ukiyoe"),
         required_features: wgpu::Features::empty(),
-        required_limits: wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits()),
+        required_limits: limits,
         ..Default::default()
     }
 }

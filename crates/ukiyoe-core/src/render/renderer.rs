@@ -24,7 +24,7 @@ use super::objects::{draw_order, frame_uniforms, object_uniforms};
 use super::paper::{self, PaperPass};
 use super::pipelines::{begin_pass, target_texture};
 use super::plain::PlainPass;
-use super::readback::Readback;
+use super::readback::{padded_bytes_per_row, Readback};
 use super::reference::{depth_is_reusable, ReferencePass, DEPTH_FORMAT};
 use super::strokes::StrokePass;
 
@@ -102,9 +102,11 @@ fn ms_since(start: Instant) -> f64 {
     start.elapsed().as_secs_f64() * 1000.0
 }
 
-/// Checks options against the device: both images must fit its largest texture.
-fn validate_for_device(options: &RenderOptions, max_side: u32) -> Result<()> {
+/// Checks options against the device: both images must fit its largest texture, and their
+/// readback (4 bytes a pixel, rows padded) its largest buffer.
+fn validate_for_device(options: &RenderOptions, device: &AdapterSummary) -> Result<()> {
     options.validate()?;
+    let max_side = device.max_texture_side;
     let (rw, rh) = options.reference_size();
     for (name, side) in [
         ("width", options.width),
@@ -120,6 +122,25 @@ fn validate_for_device(options: &RenderOptions, max_side: u32) -> Result<()> {
             ));
         }
     }
+    let max_bytes = device.max_buffer_bytes;
+    for (name, (w, h)) in [
+        ("width × height", (options.width, options.height)),
+        ("reference width × height", (rw, rh)),
+    ] {
+        let bytes = u64::from(padded_bytes_per_row(w, 4)) * u64::from(h);
+        if bytes > max_bytes {
+            // The largest square image that fits, as a hint.
+            let side = ((max_bytes / 4) as f64).sqrt() as u64;
+            return Err(Error::param(
+                name,
+                format!("{w} × {h} ({} MB to read back)", bytes.div_ceil(1_000_000)),
+                format!(
+                    "at most {} MB per image on this device (its largest buffer), e.g. {side} × {side}",
+                    max_bytes / 1_000_000
+                ),
+            ));
+        }
+    }
     Ok(())
 }
 
@@ -132,7 +153,7 @@ impl Renderer {
 
     /// A renderer on a shared context (the viewer's device).
     pub fn with_context(context: Arc<RenderContext>, options: RenderOptions) -> Result<Self> {
-        validate_for_device(&options, context.summary().max_texture_side)?;
+        validate_for_device(&options, context.summary())?;
         let ctx = Arc::clone(&context);
         ctx.capture(|| {
             let device = context.device();
@@ -167,7 +188,7 @@ impl Renderer {
     /// Changes size, reference scale, paper, background or depth bias; targets follow on the
     /// next frame.
     pub fn set_options(&mut self, options: RenderOptions) -> Result<()> {
-        validate_for_device(&options, self.context.summary().max_texture_side)?;
+        validate_for_device(&options, self.context.summary())?;
         let bias_changed = (options.depth_bias, options.depth_bias_slope)
             != (self.options.depth_bias, self.options.depth_bias_slope);
         if bias_changed {
