@@ -204,6 +204,17 @@ def test_bench_prints_a_table(gpu: ue.AdapterInfo, cube_obj: Path) -> None:
     assert float(row[-3]) > 0  # fps
 
 
+def test_bench_soak_samples_memory_and_frame_time(gpu: ue.AdapterInfo) -> None:
+    from ukiyoe.bench import run_soak
+
+    samples = run_soak(6, size=(48, 32), every=2)
+    assert [s.frame for s in samples] == [2, 4, 6]
+    assert all(s.resident_mb > 0 and s.median_ms > 0 for s in samples)
+    result = _run("bench", "--soak", "--frames", "3", "--size", "48x32")
+    assert result.returncode == 0, result.stderr
+    assert "resident MB" in result.stdout.splitlines()[0]
+
+
 def test_info_names_the_adapter(gpu: ue.AdapterInfo) -> None:
     result = _run("info")
     assert result.returncode == 0, result.stderr

@@ -230,3 +230,34 @@ def test_an_ordinary_render_prints_nothing_on_stderr(gpu: ue.AdapterInfo) -> Non
     assert result.returncode == 0, result.stderr
     assert int(result.stdout) > 0
     assert result.stderr == ""
+
+
+@pytest.mark.parametrize("offset", [1e6, 1e9])
+def test_a_mesh_far_from_the_origin_draws_the_same_picture(
+    gpu: ue.AdapterInfo, offset: float
+) -> None:
+    from ukiyoe.coherence import icosphere
+
+    sphere = icosphere(2)
+    positions = np.asarray(sphere.positions, dtype=np.float64)
+    faces = np.asarray(sphere.triangles)
+    # Squashed, so its outline and creases depend on precise positions.
+    positions = positions * (1.0, 0.6, 0.8)
+
+    def frame(mesh: ue.Mesh, transform: np.ndarray | None = None) -> ue.Frame:
+        scene = ue.Scene()
+        scene.add_mesh(mesh, transform=transform)
+        scene.add_default_light()
+        renderer = ue.Renderer(*SMALL)
+        return renderer.render_frame(scene, ue.Camera.fit(scene, 30, 20, renderer.aspect))
+
+    centred = ue.Mesh(positions, faces)
+    near = frame(centred)
+    moved = ue.Mesh(positions + offset, faces)
+    assert np.allclose(moved.centre, centred.centre + offset)
+    placed = frame(centred, _translation(offset, -offset, offset))
+    for far in (frame(moved), placed):
+        assert len(far.strokes) == len(near.strokes)
+        assert np.abs(far.image.astype(int) - near.image.astype(int)).mean() < 0.5
+        for a, b in zip(far.strokes, near.strokes):
+            assert np.abs(a.points - b.points).max() < 0.5

@@ -23,7 +23,16 @@ from .renderer import Renderer
 from .scene import Mesh, Scene
 from .styles import Preset
 
-__all__ = ["BenchResult", "paper_scenes", "models_folder", "run_bench", "format_table"]
+__all__ = [
+    "BenchResult",
+    "SoakSample",
+    "paper_scenes",
+    "models_folder",
+    "run_bench",
+    "format_table",
+    "run_soak",
+    "format_soak",
+]
 
 PAPER_MODELS = ("magnolia", "teapot", "trumpet")
 """Paper scenes read from the shared models folder."""
@@ -202,3 +211,58 @@ def format_table(results: Sequence[BenchResult]) -> str:
     return (
         "\n".join(lines) + "\n(median ms per stage; plain = plain render ms; ratio = total / plain)"
     )
+
+
+@dataclass(frozen=True)
+class SoakSample:
+    """Resident memory after ``frame`` frames, and the median frame time since the last."""
+
+    frame: int
+    resident_mb: float
+    median_ms: float
+
+
+def _resident_mb() -> float:
+    """This process's resident memory (MB): ``/proc/self/statm`` where there is one, else the
+    peak from ``resource``. On lavapipe GPU memory is host memory, so it is counted here."""
+    try:
+        pages = int(Path("/proc/self/statm").read_text().split()[1])
+        return pages * os.sysconf("SC_PAGE_SIZE") / 1e6
+    except (OSError, ValueError, IndexError):
+        import resource
+
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3
+
+
+def run_soak(
+    frames: int = 10_000, *, size: tuple[int, int] = (320, 180), every: int = 1000
+) -> list[SoakSample]:
+    """Renders ``frames`` frames of the boxes scene with a coherent renderer while the camera
+    orbits, sampling resident memory every ``every`` frames (the first sample after warm-up,
+    at ``every``), to show that neither memory nor frame time grows."""
+    scene = _boxes()
+    renderer = Renderer(*size)
+    samples: list[SoakSample] = []
+    times: list[float] = []
+    for i in range(1, frames + 1):
+        camera = Camera.fit(scene, 30.0 + 0.5 * i, 20.0, renderer.aspect)
+        start = time.perf_counter()
+        renderer.render_frame(scene, camera)
+        times.append((time.perf_counter() - start) * 1000.0)
+        if i % every == 0 or i == frames:
+            samples.append(SoakSample(i, _resident_mb(), statistics.median(times)))
+            times.clear()
+    return samples
+
+
+def format_soak(samples: Sequence[SoakSample]) -> str:
+    """A table of :func:`run_soak`'s samples and the growth from the first to the last."""
+    lines = [f"{'frames':>8} {'resident MB':>12} {'median ms':>10}", "-" * 32]
+    lines += [f"{s.frame:>8} {s.resident_mb:>12.1f} {s.median_ms:>10.2f}" for s in samples]
+    if len(samples) > 1:
+        growth = samples[-1].resident_mb - samples[0].resident_mb
+        lines.append(
+            f"resident memory from frame {samples[0].frame} to {samples[-1].frame}: "
+            f"{growth:+.1f} MB"
+        )
+    return "\n".join(lines)

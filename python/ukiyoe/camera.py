@@ -84,7 +84,8 @@ class Camera:
             self.far,
         )
         object.__setattr__(self, "_desc", desc)
-        _ukiyoe.validate_camera(desc)
+        # Checked about its own target, as the core sees it far from the world origin.
+        _ukiyoe.validate_camera(self._native(np.asarray(self.target)))
 
     @classmethod
     def look_at(
@@ -156,12 +157,13 @@ class Camera:
             raise _type_error("scene", "a ukiyoe.Scene", scene)
         if not isinstance(projection, Projection):
             raise _type_error("projection", "a ukiyoe.Projection", projection)
+        origin = scene._origin()
         bounds = scene.bounds()
         if bounds is None:
             raise ValueError("cannot fit a camera to a scene with no visible objects")
         centre, radius = bounds
         desc = _ukiyoe.fit_camera(
-            centre,
+            tuple((centre - origin).tolist()),
             radius,
             _number("azimuth_deg", azimuth_deg),
             _number("elevation_deg", elevation_deg),
@@ -169,11 +171,13 @@ class Camera:
             _number("fov_y_deg", fov_y_deg),
             _number("aspect", aspect),
         )
-        return cls._from_native(desc)
+        return cls._from_native(desc, origin)
 
     @classmethod
-    def _from_native(cls, desc: tuple[Any, ...]) -> Camera:
+    def _from_native(cls, desc: tuple[Any, ...], origin: np.ndarray | None = None) -> Camera:
         eye, target, up, orthographic, size, near, far = desc
+        if origin is not None:
+            eye, target = (tuple((np.asarray(p) + origin).tolist()) for p in (eye, target))
         projection = Projection.ORTHOGRAPHIC if orthographic else Projection.PERSPECTIVE
         return cls(eye, target, up, projection, size, near, far)
 
@@ -190,16 +194,23 @@ class Camera:
         Returns ``(n, 3) float32``: pixel x, pixel y and depth in [0, 1]; rows of NaN for
         points outside the near/far range.
         """
-        from .scene import _matrix_rows, _positions, _transform
+        from .scene import _matrix_rows, _positions, _shifted, _transform
 
         array = _positions(points, "points")
-        rows = _matrix_rows(np.eye(4) if transform is None else _transform(transform))
+        origin = np.asarray(self.target)
+        placed = np.eye(4) if transform is None else _transform(transform)
+        rows = _matrix_rows(_shifted(-origin) @ placed)
         return _ukiyoe.project_points(
-            self._desc, rows, array, _count("width", width), _count("height", height)
+            self._native(origin), rows, array, _count("width", width), _count("height", height)
         )
 
-    def _native(self) -> tuple[Any, ...]:
-        return self._desc
+    def _native(self, origin: np.ndarray) -> tuple[Any, ...]:
+        """The description the native module takes, in coordinates from ``origin`` (a scene's
+        :meth:`Scene._origin`, so that both are seen from the same place)."""
+        if not origin.any():
+            return self._desc
+        eye, target = (tuple((np.asarray(p) - origin).tolist()) for p in (self.eye, self.target))
+        return (eye, target, *self._desc[2:])
 
 
 def _distance(eye: Any, target: Any) -> float:

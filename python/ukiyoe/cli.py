@@ -11,6 +11,7 @@
     ukiyoe bench [MODEL ...] [--size 1280x720] [--frames 30]
     ukiyoe bench --coherence [MODEL ...] [--frames 36] [--steps 0.25,2] [--motions orbit,turn,dolly]
     ukiyoe bench --tessellation
+    ukiyoe bench --soak [--frames 10000] [--size 320x180]
     ukiyoe info
 
 Every argument is checked before anything is rendered; a bad one is a usage error: one line
@@ -211,6 +212,11 @@ def _parser() -> argparse.ArgumentParser:
         "--tessellation",
         action="store_true",
         help="strokes and ink of an icosphere's outline from 20k to 1.3M triangles",
+    )
+    kind.add_argument(
+        "--soak",
+        action="store_true",
+        help="render --frames (10000) frames at --size, printing resident memory every 1000",
     )
 
     command("info", "version, adapters, driver and limits")
@@ -558,6 +564,12 @@ def _bench(args: argparse.Namespace) -> int:
         from .coherence import format_tessellation, run_tessellation
 
         print(format_tessellation(run_tessellation()))
+        return 0
+    if args.soak:
+        from .bench import format_soak, run_soak
+
+        frames = args.frames if args.frames is not None else 10_000
+        print(format_soak(run_soak(frames, size=args.size)))
         return 0
     frames = args.frames if args.frames is not None else (36 if args.coherence else 30)
     if args.coherence:

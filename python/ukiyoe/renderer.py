@@ -11,7 +11,7 @@ from . import _ukiyoe
 from .camera import Camera
 from .errors import _type_error
 from .frame import Frame, Stroke
-from .scene import Scene, _readonly
+from .scene import Scene, _native_view, _readonly
 from .styles import RGB, ColourLike, _count, _flag, _number, rgb
 
 __all__ = ["Renderer", "AdapterInfo", "list_adapters", "PAPER_COLOUR"]
@@ -171,7 +171,7 @@ class Renderer:
         image. Runs without holding the GIL."""
         view = self._camera(scene, camera)
         image, ids, polylines, timings = self._native.render_frame(
-            _scene(scene), view._native(), bool(keep_ids)
+            *_scene(scene, view), bool(keep_ids)
         )
         return Frame(
             _readonly(image),
@@ -184,7 +184,7 @@ class Renderer:
         """The reference pass alone: the ``(h, w) uint32`` id image of :attr:`reference_size`
         (0 = background, else the global id of the visible important edge)."""
         view = self._camera(scene, camera)
-        return _readonly(self._native.reference_image(_scene(scene), view._native()))
+        return _readonly(self._native.reference_image(*_scene(scene, view)))
 
     def render_plain(self, scene: Scene, camera: Camera | None = None) -> np.ndarray:
         """The colour pass alone, with no line analysis or strokes: ``(h, w, 4) uint8``.
@@ -192,7 +192,7 @@ class Renderer:
         It is the cost of drawing the scene at all, the baseline the paper compares with.
         """
         view = self._camera(scene, camera)
-        return _readonly(self._native.render_plain(_scene(scene), view._native()))
+        return _readonly(self._native.render_plain(*_scene(scene, view)))
 
     def __repr__(self) -> str:
         return f"Renderer({self.width}x{self.height}, {self.adapter.name})"
@@ -203,9 +203,10 @@ def _check_scene(scene: Any) -> None:
         raise ValueError(f"scene must be a ukiyoe.Scene, got {type(scene).__name__}")
 
 
-def _scene(scene: Scene) -> Any:
+def _scene(scene: Scene, camera: Camera) -> tuple[Any, Any]:
+    """The native scene and camera, from the scene's origin."""
     _check_scene(scene)
-    return scene._native()
+    return _native_view(scene, camera)
 
 
 def strokes_from(

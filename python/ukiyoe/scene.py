@@ -7,6 +7,7 @@ several times but uploads it to the GPU once.
 from __future__ import annotations
 
 import io
+import math
 import os
 import re
 import sys
@@ -132,6 +133,33 @@ def _transform(value: Any, name: str = "transform") -> np.ndarray:
     return _readonly(array)
 
 
+_F32_TINY = float(np.finfo(np.float32).tiny)
+"""The smallest normal 32-bit float: a floor for derived strengths."""
+
+
+def _native_view(scene: Scene, camera: Camera) -> tuple[Any, Any]:
+    """The native descriptions of ``scene`` and ``camera``, from the scene's origin."""
+    origin = scene._origin()
+    return scene._native(origin), camera._native(origin)
+
+
+def _far_origin(centre: np.ndarray, radius: float) -> np.ndarray:
+    """Where to put the origin for something of ``radius`` about ``centre`` (float64), so the
+    core's 32-bit floats keep their precision far from the world origin: ``centre`` rounded
+    to a grid of the power of two at least 1024 radii, so anything near the origin keeps 0
+    (and bit-identical results) and the rest is at most 512 radii from its origin, which is
+    exactly representable."""
+    step = 2.0 ** math.ceil(math.log2(max(radius, 1e-30) * 1024.0))
+    return np.round(np.asarray(centre, dtype=np.float64) / step) * step
+
+
+def _shifted(origin: np.ndarray) -> np.ndarray:
+    """The 4x4 translation by ``origin``."""
+    m = np.eye(4)
+    m[:3, 3] = origin
+    return m
+
+
 def _matrix_rows(transform: np.ndarray) -> tuple[float, ...]:
     """A checked 4x4 transform (see :func:`_transform`) as 16 row-major floats."""
     return tuple(float(v) for v in transform.ravel())
@@ -161,7 +189,10 @@ class Mesh:
         triangles = _faces(faces, len(points))
         if len(triangles) == 0:
             raise ValueError("faces is empty: the mesh has no triangles")
-        self._native = _ukiyoe.Mesh(points, triangles)
+        wide = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
+        low, high = wide.min(axis=0), wide.max(axis=0)
+        self._offset = _far_origin((low + high) / 2, float(np.max(high - low)) / 2)
+        self._native = _ukiyoe.Mesh((wide - self._offset).astype(np.float32), triangles)
 
     @classmethod
     def from_trimesh(cls, mesh: trimesh.Trimesh | trimesh.Scene) -> Mesh:
@@ -224,8 +255,8 @@ class Mesh:
 
     @property
     def centre(self) -> np.ndarray:
-        """Centre of the bounding box, ``(3,) float32``, object units."""
-        return _readonly(np.array(self._native.centre, dtype=np.float32))
+        """Centre of the bounding box, ``(3,) float64``, object units."""
+        return _readonly(np.asarray(self._native.centre, dtype=np.float64) + self._offset)
 
     @property
     def radius(self) -> float:
@@ -235,7 +266,10 @@ class Mesh:
     @cached_property
     def positions(self) -> np.ndarray:
         """Welded vertex positions, ``(n, 3) float32``, read-only."""
-        return _readonly(self._native.positions())
+        local = self._native.positions()
+        if not self._offset.any():
+            return _readonly(local)
+        return _readonly((local + self._offset).astype(np.float32))
 
     @cached_property
     def triangles(self) -> np.ndarray:
@@ -481,10 +515,17 @@ class SceneObject:
             value = str(value)
         object.__setattr__(self, name, value)
 
-    def _native(self) -> tuple[Any, ...]:
+    def _world_centre(self) -> np.ndarray:
+        """The mesh's centre in world units, float64."""
+        return self.transform[:3, :3] @ self.mesh.centre + self.transform[:3, 3]
+
+    def _native(self, origin: np.ndarray) -> tuple[Any, ...]:
+        # Composed in float64 relative to the frame's origin, so the core's f32 matrix holds
+        # only what is near: the mesh's own offset and the object's place cancel the origin.
+        placed = _shifted(-origin) @ self.transform @ _shifted(self.mesh._offset)
         return (
             self.mesh._native,
-            _matrix_rows(self.transform),
+            _matrix_rows(placed),
             (self.colour, self.fill._native(), self.noise._native()),
             self.lines._native(),
             self.visible,
@@ -632,36 +673,54 @@ class Scene:
     def bounds(self) -> tuple[np.ndarray, float] | None:
         """``(centre (3,) float32, radius)`` of a sphere holding every visible object, in
         world units; None when nothing is visible."""
-        found = _ukiyoe.scene_bounds((self._native_objects(), []))
+        origin = self._origin()
+        found = _ukiyoe.scene_bounds((self._native_objects(origin), []))
         if found is None:
             return None
         centre, radius = found
-        return _readonly(np.array(centre, dtype=np.float32)), radius
+        return _readonly(np.asarray(centre, dtype=np.float64) + origin), radius
+
+    def _origin(self) -> np.ndarray:
+        """The world point the core's coordinates are taken from (float64): near the first
+        visible object when the scene is far from the world origin (see
+        :func:`_far_origin`), else the world origin itself."""
+        for obj in self.objects:
+            if obj.visible:
+                scale = float(np.max(np.linalg.norm(obj.transform[:3, :3], axis=0)))
+                return _far_origin(obj._world_centre(), obj.mesh.radius * scale)
+        return np.zeros(3)
 
     def important_edges(self, camera: Camera) -> list[ObjectEdges]:
         """The important edges of every object seen by ``camera`` (Algorithm 1)."""
-        edges = _ukiyoe.important_edges(self._native(), camera._native())
+        edges = _ukiyoe.important_edges(*_native_view(self, camera))
         return [
             ObjectEdges(obj, offset, _readonly(ids), _readonly(kinds))
             for obj, offset, ids, kinds in edges
         ]
 
-    def _native_objects(self) -> list[tuple[Any, ...]]:
-        return [obj._native() for obj in self.objects]
+    def _native_objects(self, origin: np.ndarray) -> list[tuple[Any, ...]]:
+        return [obj._native(origin) for obj in self.objects]
 
-    def _native(self) -> tuple[list[tuple[Any, ...]], list[tuple[Any, ...]]]:
-        """The description the native module takes: objects and lights."""
-        objects = self._native_objects()
+    def _native(
+        self, origin: np.ndarray | None = None
+    ) -> tuple[list[tuple[Any, ...]], list[tuple[Any, ...]]]:
+        """The description the native module takes: objects and lights, in coordinates
+        from ``origin`` (default :meth:`_origin`; a camera must be given the same)."""
+        if origin is None:
+            origin = self._origin()
+        objects = self._native_objects(origin)
         lights = []
         centre = None
         for light in self.lights:
+            position = np.asarray(light.position, dtype=np.float64) - origin
             strength = light.strength
             if strength is None:
                 if centre is None:
                     found = _ukiyoe.scene_bounds((objects, []))
                     centre = np.zeros(3) if found is None else np.asarray(found[0])
-                strength = max(float(np.sum((np.asarray(light.position) - centre) ** 2)), 1e-6)
-            lights.append((light.position, strength))
+                # Full strength at the centre: the squared distance (eq. 8), however small.
+                strength = max(float(np.sum((position - centre) ** 2)), _F32_TINY)
+            lights.append((tuple(position.tolist()), strength))
         return (objects, lights)
 
     def __len__(self) -> int:

@@ -19,7 +19,7 @@ from . import _ukiyoe
 from .camera import Camera
 from .frame import Stroke
 from .renderer import strokes_from
-from .scene import ObjectEdges, Scene, _readonly
+from .scene import ObjectEdges, Scene, _native_view, _readonly
 
 __all__ = [
     "TracedEdge",
@@ -108,20 +108,20 @@ def scan(ids: Any, max_id: int) -> np.ndarray:
 def trace(scene: Scene, camera: Camera, ids: Any) -> list[TracedEdge]:
     """Every visible important edge walked through the id image (Bresenham, with each
     object's search width and allowed misses), in ascending id order."""
-    traced = _ukiyoe.trace(scene._native(), camera._native(), _ids(ids))
+    traced = _ukiyoe.trace(*_native_view(scene, camera), _ids(ids))
     return [TracedEdge(i, _readonly(s), _readonly(t)) for i, s, t in traced]
 
 
 def link(scene: Scene, camera: Camera, ids: Any) -> tuple[Stroke, ...]:
     """The traced segments linked into polylines, in reference pixels."""
-    polylines = _ukiyoe.link(scene._native(), camera._native(), _ids(ids))
+    polylines = _ukiyoe.link(*_native_view(scene, camera), _ids(ids))
     return strokes_from(scene, polylines)
 
 
 def strips(scene: Scene, camera: Camera, ids: Any, width: int, height: int) -> RibbonMesh:
     """The stroke ribbons of the linked polylines for a ``width`` x ``height`` output."""
     w, h = _size(width, height)
-    vertices, triangles = _ukiyoe.strips(scene._native(), camera._native(), _ids(ids), w, h)
+    vertices, triangles = _ukiyoe.strips(*_native_view(scene, camera), _ids(ids), w, h)
     floats = np.ascontiguousarray(vertices[:, :7]).view(np.float32)
     return RibbonMesh(
         positions=_readonly(floats[:, :2].copy()),
@@ -142,5 +142,5 @@ def analyse(
     """The whole analysis (scan, trace, link, strips) for a ``width`` x ``height`` output:
     the strokes in output pixels, as in :attr:`Frame.strokes`, and the stage timings (ms)."""
     w, h = _size(width, height)
-    polylines, timings = _ukiyoe.analyse(scene._native(), camera._native(), _ids(ids), w, h)
+    polylines, timings = _ukiyoe.analyse(*_native_view(scene, camera), _ids(ids), w, h)
     return strokes_from(scene, polylines), dict(timings)

@@ -110,9 +110,10 @@ def show(
         raise ValueError(f"vsync must be True or False, got {vsync!r}")
     if not isinstance(title, str):
         raise ValueError(f"title must be a string, got {type(title).__name__}")
+    origin = scene._origin()
     count, fps, median = _ukiyoe.show(
-        scene._native(),
-        None if camera is None else camera._native(),
+        scene._native(origin),
+        None if camera is None else camera._native(origin),
         options,
         vsync,
         None if frames is None else int(frames),

@@ -1263,6 +1263,25 @@ fn an_image_whose_readback_exceeds_the_largest_buffer_is_refused_up_front() {
 }
 
 #[test]
+fn a_lost_device_is_a_device_error_and_a_new_renderer_works_afterwards() {
+    let Some(shared) = context() else { return };
+    let own = device_with_limits(&shared, |supported| {
+        wgpu::Limits::downlevel_defaults().using_resolution(supported)
+    });
+    let mut r = Renderer::with_context(Arc::clone(&own), options(W, H)).unwrap();
+    let scene = boxes();
+    let camera = fit(&scene, 30.0, 20.0);
+    assert!(r.render_frame(&scene, &camera, false).is_ok());
+    own.device().destroy();
+    for _ in 0..2 {
+        let result = r.render_frame(&scene, &camera, false);
+        assert!(matches!(result, Err(Error::Device(_))), "{result:?}");
+    }
+    let mut fresh = Renderer::with_context(shared, options(W, H)).unwrap();
+    assert!(fresh.render_frame(&scene, &camera, false).is_ok());
+}
+
+#[test]
 fn device_validation_errors_become_device_errors() {
     let Some(mut r) = renderer() else { return };
     let context = Arc::clone(r.context());
