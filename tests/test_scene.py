@@ -121,7 +121,7 @@ def test_lights() -> None:
     light = scene.lights[0]
     assert light.position == (-3.0, 5.0, 4.0) and light.strength is None
     # None: full strength at the scene centre, i.e. the squared distance to it.
-    (_, lights) = scene._native()
+    lights = scene._native()["lights"]
     assert lights[0][1] == pytest.approx(9 + 25 + 16)
     assert scene.add_light((0, 1, 0), 2.5).strength == 2.5
     with pytest.raises(ValueError, match="light strength"):

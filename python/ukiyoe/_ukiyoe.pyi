@@ -1,17 +1,19 @@
 """Native core of ukiyoe (private: use the ``ukiyoe`` package).
 
-Scenes, cameras and styles cross as plain tuples built by the Python package in one place
-each (``Scene._native``, ``Camera._native``, the styles' ``_native``); arrays cross as
-C-contiguous numpy arrays.
+Styles and scene objects cross as the Python package's own frozen dataclasses, read by
+attribute name; scenes, cameras and renderer options as small dicts read by key
+(``Scene._native``, ``Camera._native``, ``renderer._options``); arrays as C-contiguous numpy
+arrays; user images as native ``Image`` values built once.
 """
 
 from collections.abc import Sequence
-from typing import Literal, final
+from typing import Literal, TypedDict, final
 
 import numpy as np
 import numpy.typing as npt
 
 __all__ = [
+    "Image",
     "analyse",
     "important_edges",
     "link",
@@ -41,48 +43,52 @@ __version__: str
 
 _Vec3 = tuple[float, float, float]
 _RGB = tuple[float, float, float]
-_Options = tuple[int, int, float, bool, _RGB, int, float]
-"""(width, height, reference_scale, paper, background, depth_bias, depth_bias_slope)."""
 
-_CameraDesc = tuple[_Vec3, _Vec3, _Vec3, bool, float, float, float]
+class _Options(TypedDict):
+    """Renderer options, by name (``ukiyoe.renderer._options``)."""
+
+    width: int
+    height: int
+    reference_scale: float
+    paper: bool
+    background: _RGB
+    depth_bias: int
+    depth_bias_slope: float
+
+class _CameraDesc(TypedDict):
+    """A camera, by name (``ukiyoe.Camera._native``)."""
+
+    eye: _Vec3
+    target: _Vec3
+    up: _Vec3
+    orthographic: bool
+    size: float
+    near: float
+    far: float
+
+_CameraOut = tuple[_Vec3, _Vec3, _Vec3, bool, float, float, float]
 """(eye, target, up, orthographic, fov_y_deg or height, near, far)."""
 
-_FillDesc = (
-    tuple[Literal["flat"]]
-    | tuple[Literal["pattern"], str | npt.NDArray[np.uint8], _RGB, float]
-    | tuple[Literal["bokashi1"], _RGB, float, float, float, float]
-    | tuple[Literal["bokashi2"], Literal["gouraud", "phong"], _RGB]
-)
-"""("flat",) | ("pattern", name or (h, w, 4) uint8 motif, ink, scale) |
-("bokashi1", shade, strength_mod, offset, rate, view_mod) | ("bokashi2", shading, shade)."""
+_Fill = object
+"""A ``ukiyoe.Flat``, ``Pattern``, ``Bokashi1`` or ``Bokashi2``: chosen by its type, read by
+its attributes."""
 
-_ColourDesc = tuple[_RGB, _FillDesc, tuple[float, float]]
-"""(colour, fill, (noise strength, noise scale))."""
+_Noise = object
+"""A ``ukiyoe.Noise``, read by its attributes (``strength``, ``scale``)."""
 
-_LineDesc = tuple[
-    bool,
-    _RGB,
-    npt.NDArray[np.uint8] | None,
-    tuple[bool, bool, bool],
-    float,
-    int,
-    int,
-    int,
-    float,
-    float,
-    float,
-    float,
-]
-"""(enabled, ink, brush or None, (boundaries, creases, silhouettes), crease_angle_deg,
-search_width_px, max_misses, link_depth, max_link_angle_deg, stroke_width_px, min_length_px,
-scale_limit)."""
+_LineStyle = object
+"""A ``ukiyoe.LineStyle``, read by its attributes."""
 
-_ObjectDesc = tuple[Mesh, tuple[float, ...], _ColourDesc, _LineDesc, bool]
-"""(mesh, 16 floats of the row-major object-to-world matrix, colour block, keyblock,
-visible)."""
+_SceneObject = object
+"""A ``ukiyoe.SceneObject``, read by its attributes (``mesh``, ``colour``, ``fill``,
+``noise``, ``lines``, ``visible``)."""
 
-_SceneDesc = tuple[list[_ObjectDesc], list[tuple[_Vec3, float]]]
-"""(objects, lights as (position, strength))."""
+class _SceneDesc(TypedDict):
+    """A scene, by name (``ukiyoe.Scene._native``): each object beside the 16 floats of its
+    row-major object-to-world matrix for the frame, each light as (position, strength)."""
+
+    objects: list[tuple[_SceneObject, tuple[float, ...]]]
+    lights: list[tuple[_Vec3, float]]
 
 _PolylineOut = tuple[
     int, npt.NDArray[np.float32], npt.NDArray[np.uint32], int, float, npt.NDArray[np.float32]
@@ -91,6 +97,18 @@ _PolylineOut = tuple[
 
 _Timings = list[tuple[str, float]]
 """(stage, milliseconds) in pipeline order."""
+
+@final
+class Image:
+    """An RGBA image, ``(h, w, 4) uint8``, top row first (immutable)."""
+
+    def __new__(cls, rgba: npt.NDArray[np.uint8]) -> Image: ...
+    @property
+    def width(self) -> int:
+        """Width in pixels."""
+    @property
+    def height(self) -> int:
+        """Height in pixels."""
 
 @final
 class Mesh:
@@ -181,10 +199,10 @@ def list_adapters() -> list[str]:
 def validate_render_options(options: _Options) -> None:
     """Checks renderer options (sizes, reference scale, colours) without opening a device."""
 
-def validate_colour_style(colour: _ColourDesc) -> None:
+def validate_colour_style(colour: _RGB, fill: _Fill, noise: _Noise) -> None:
     """Checks a colour-block description, raising ValueError naming the first bad field."""
 
-def validate_line_style(lines: _LineDesc) -> None:
+def validate_line_style(lines: _LineStyle) -> None:
     """Checks a keyblock description, raising ValueError naming the first bad field."""
 
 def validate_transform(rows: Sequence[float]) -> None:
@@ -209,7 +227,7 @@ def fit_camera(
     orthographic: bool,
     fov_y_deg: float,
     aspect: float,
-) -> _CameraDesc:
+) -> _CameraOut:
     """A camera on a sphere about ``centre`` that frames a bounding sphere of ``radius``."""
 
 def project_points(

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import enum
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -65,7 +65,6 @@ class Camera:
     size: float = 35.0
     near: float = 0.1
     far: float = 1000.0
-    _desc: tuple[Any, ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for name in ("eye", "target", "up"):
@@ -74,16 +73,6 @@ class Camera:
             object.__setattr__(self, name, _number(name, getattr(self, name)))
         if not isinstance(self.projection, Projection):
             raise _type_error("projection", "a ukiyoe.Projection", self.projection)
-        desc = (
-            self.eye,
-            self.target,
-            self.up,
-            self.projection is Projection.ORTHOGRAPHIC,
-            self.size,
-            self.near,
-            self.far,
-        )
-        object.__setattr__(self, "_desc", desc)
         # Checked about its own target, as the core sees it far from the world origin.
         _ukiyoe.validate_camera(self._native(np.asarray(self.target)))
 
@@ -204,13 +193,19 @@ class Camera:
             self._native(origin), rows, array, _count("width", width), _count("height", height)
         )
 
-    def _native(self, origin: np.ndarray) -> tuple[Any, ...]:
+    def _native(self, origin: np.ndarray) -> dict[str, Any]:
         """The description the native module takes, in coordinates from ``origin`` (a scene's
         :meth:`Scene._origin`, so that both are seen from the same place)."""
-        if not origin.any():
-            return self._desc
         eye, target = (tuple((np.asarray(p) - origin).tolist()) for p in (self.eye, self.target))
-        return (eye, target, *self._desc[2:])
+        return {
+            "eye": eye,
+            "target": target,
+            "up": self.up,
+            "orthographic": self.projection is Projection.ORTHOGRAPHIC,
+            "size": self.size,
+            "near": self.near,
+            "far": self.far,
+        }
 
 
 def _distance(eye: Any, target: Any) -> float:

@@ -109,17 +109,17 @@ class Renderer:
     @property
     def width(self) -> int:
         """Output width in pixels."""
-        return self._options[0]
+        return int(self._options["width"])
 
     @property
     def height(self) -> int:
         """Output height in pixels."""
-        return self._options[1]
+        return int(self._options["height"])
 
     @property
     def reference_scale(self) -> float:
         """Reference image size relative to the output."""
-        return self._options[2]
+        return float(self._options["reference_scale"])
 
     @property
     def reference_size(self) -> tuple[int, int]:
@@ -149,9 +149,17 @@ class Renderer:
         depth_bias_slope: float | None = None,
     ) -> None:
         """Changes some options, keeping the device and the uploaded meshes."""
-        given = (width, height, reference_scale, paper, background, depth_bias, depth_bias_slope)
-        merged = [old if new is None else new for old, new in zip(self._options, given)]
-        options = _options(*merged)
+        given = {
+            "width": width,
+            "height": height,
+            "reference_scale": reference_scale,
+            "paper": paper,
+            "background": background,
+            "depth_bias": depth_bias,
+            "depth_bias_slope": depth_bias_slope,
+        }
+        merged = {k: self._options[k] if v is None else v for k, v in given.items()}
+        options = _options(**merged)
         self._native.set_options(options)
         self._options = options
 
@@ -241,8 +249,9 @@ def _options(
     background: Any,
     depth_bias: Any,
     depth_bias_slope: Any,
-) -> tuple[Any, ...]:
-    """Coerced renderer options, checked by the core (ranges and the device limit)."""
+) -> dict[str, Any]:
+    """Coerced renderer options by name, checked by the core (ranges and the device
+    limit)."""
     for name, value in (("width", width), ("height", height)):
         if _count(name, value) == 0:
             raise ValueError(f"{name} must be a positive number of pixels, got {value!r}")
@@ -252,14 +261,14 @@ def _options(
         raise ValueError(
             f"depth_bias must be an integer in [-2^31, 2^31), got {float(depth_bias):g}"
         )
-    options = (
-        _count("width", width),
-        _count("height", height),
-        _number("reference_scale", reference_scale),
-        _flag("paper", paper),
-        rgb(background, "background"),
-        int(depth_bias),
-        _number("depth_bias_slope", depth_bias_slope),
-    )
+    options = {
+        "width": _count("width", width),
+        "height": _count("height", height),
+        "reference_scale": _number("reference_scale", reference_scale),
+        "paper": _flag("paper", paper),
+        "background": rgb(background, "background"),
+        "depth_bias": int(depth_bias),
+        "depth_bias_slope": _number("depth_bias_slope", depth_bias_slope),
+    }
     _ukiyoe.validate_render_options(options)
     return options

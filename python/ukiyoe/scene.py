@@ -519,17 +519,13 @@ class SceneObject:
         """The mesh's centre in world units, float64."""
         return self.transform[:3, :3] @ self.mesh.centre + self.transform[:3, 3]
 
-    def _native(self, origin: np.ndarray) -> tuple[Any, ...]:
-        # Composed in float64 relative to the frame's origin, so the core's f32 matrix holds
-        # only what is near: the mesh's own offset and the object's place cancel the origin.
+    def _native(self, origin: np.ndarray) -> tuple[SceneObject, tuple[float, ...]]:
+        """The object as the native module takes it: itself (read by attribute) and its
+        transform composed in float64 relative to the frame's origin, so the core's f32 matrix
+        holds only what is near (the mesh's own offset and the object's place cancel the
+        origin)."""
         placed = _shifted(-origin) @ self.transform @ _shifted(self.mesh._offset)
-        return (
-            self.mesh._native,
-            _matrix_rows(placed),
-            (self.colour, self.fill._native(), self.noise._native()),
-            self.lines._native(),
-            self.visible,
-        )
+        return (self, _matrix_rows(placed))
 
     def __repr__(self) -> str:
         label = f"{self.name!r}, " if self.name else ""
@@ -674,7 +670,7 @@ class Scene:
         """``(centre (3,) float32, radius)`` of a sphere holding every visible object, in
         world units; None when nothing is visible."""
         origin = self._origin()
-        found = _ukiyoe.scene_bounds((self._native_objects(origin), []))
+        found = _ukiyoe.scene_bounds({"objects": self._native_objects(origin), "lights": []})
         if found is None:
             return None
         centre, radius = found
@@ -698,14 +694,13 @@ class Scene:
             for obj, offset, ids, kinds in edges
         ]
 
-    def _native_objects(self, origin: np.ndarray) -> list[tuple[Any, ...]]:
+    def _native_objects(self, origin: np.ndarray) -> list[tuple[SceneObject, tuple[float, ...]]]:
         return [obj._native(origin) for obj in self.objects]
 
-    def _native(
-        self, origin: np.ndarray | None = None
-    ) -> tuple[list[tuple[Any, ...]], list[tuple[Any, ...]]]:
-        """The description the native module takes: objects and lights, in coordinates
-        from ``origin`` (default :meth:`_origin`; a camera must be given the same)."""
+    def _native(self, origin: np.ndarray | None = None) -> dict[str, Any]:
+        """The description the native module takes: ``objects`` and ``lights``, in
+        coordinates from ``origin`` (default :meth:`_origin`; a camera must be given the
+        same)."""
         if origin is None:
             origin = self._origin()
         objects = self._native_objects(origin)
@@ -716,12 +711,12 @@ class Scene:
             strength = light.strength
             if strength is None:
                 if centre is None:
-                    found = _ukiyoe.scene_bounds((objects, []))
+                    found = _ukiyoe.scene_bounds({"objects": objects, "lights": []})
                     centre = np.zeros(3) if found is None else np.asarray(found[0])
                 # Full strength at the centre: the squared distance (eq. 8), however small.
                 strength = max(float(np.sum((position - centre) ** 2)), _F32_TINY)
             lights.append((tuple(position.tolist()), strength))
-        return (objects, lights)
+        return {"objects": objects, "lights": lights}
 
     def __len__(self) -> int:
         return len(self.objects)

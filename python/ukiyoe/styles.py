@@ -12,7 +12,7 @@ import enum
 import math
 import numbers
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Union
 
 import numpy as np
@@ -184,10 +184,12 @@ class Texture:
     first; it is copied and kept read-only. Two textures are equal when their pixels are.
     """
 
-    __slots__ = ("_rgba",)
+    __slots__ = ("_rgba", "_native")
 
     def __init__(self, rgba: Any) -> None:
         self._rgba = _rgba("texture", rgba)
+        # Converted once, so every frame hands the core the same image (one GPU upload).
+        self._native = _ukiyoe.Image(self._rgba)
 
     @property
     def rgba(self) -> np.ndarray:
@@ -238,12 +240,13 @@ def _texture(name: str, value: Any) -> Texture:
         return value
     texture = Texture.__new__(Texture)
     texture._rgba = _rgba(name, value)
+    texture._native = _ukiyoe.Image(texture._rgba)
     return texture
 
 
-def _check_fill(desc: tuple[Any, ...]) -> None:
+def _check_fill(fill: Fill) -> None:
     """Lets the core check a fill's ranges, with a colour and noise that are always valid."""
-    _ukiyoe.validate_colour_style(((0.0, 0.0, 0.0), desc, (0.0, 1.0)))
+    _ukiyoe.validate_colour_style((0.0, 0.0, 0.0), fill, Noise(0.0, 1.0))
 
 
 @dataclass(frozen=True)
@@ -260,18 +263,12 @@ class Noise:
     def __post_init__(self) -> None:
         _set(self, "strength", _number("noise strength", self.strength))
         _set(self, "scale", _number("noise scale", self.scale))
-        _ukiyoe.validate_colour_style(((0.0, 0.0, 0.0), ("flat",), self._native()))
-
-    def _native(self) -> tuple[float, float]:
-        return (self.strength, self.scale)
+        _ukiyoe.validate_colour_style((0.0, 0.0, 0.0), Flat(), self)
 
 
 @dataclass(frozen=True)
 class Flat:
     """Pseudo-uniform colour: the object colour with screen-space noise (paper §4.1)."""
-
-    def _native(self) -> tuple[Any, ...]:
-        return ("flat",)
 
 
 @dataclass(frozen=True)
@@ -285,7 +282,6 @@ class Pattern:
     motif: BuiltinPattern | Texture | str | np.ndarray = BuiltinPattern.SEIGAIHA
     ink: ColourLike = (0.93, 0.91, 0.84)
     scale: float = 1.0
-    _desc: tuple[Any, ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         motif = self.motif
@@ -300,12 +296,7 @@ class Pattern:
         ink = rgb(self.ink, "pattern ink")
         _set(self, "ink", ink)
         _set(self, "scale", _number("pattern scale", self.scale))
-        source = motif.value if isinstance(motif, BuiltinPattern) else motif.rgba
-        _set(self, "_desc", ("pattern", source, ink, self.scale))
-        _check_fill(self._desc)
-
-    def _native(self) -> tuple[Any, ...]:
-        return self._desc
+        _check_fill(self)
 
 
 @dataclass(frozen=True)
@@ -324,19 +315,13 @@ class Bokashi1:
     offset: float = 0.0
     rate: float = 1.0
     view_mod: float = 0.3
-    _desc: tuple[Any, ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         shade = rgb(self.shade, "bokashi shade")
         _set(self, "shade", shade)
         for name in ("strength_mod", "offset", "rate", "view_mod"):
             _set(self, name, _number(name, getattr(self, name)))
-        desc = ("bokashi1", shade, self.strength_mod, self.offset, self.rate, self.view_mod)
-        _set(self, "_desc", desc)
-        _check_fill(desc)
-
-    def _native(self) -> tuple[Any, ...]:
-        return self._desc
+        _check_fill(self)
 
 
 @dataclass(frozen=True)
@@ -348,17 +333,12 @@ class Bokashi2:
 
     shade: ColourLike = (0.10, 0.16, 0.30)
     shading: Shading = Shading.GOURAUD
-    _desc: tuple[Any, ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         shade = rgb(self.shade, "bokashi shade")
         _set(self, "shade", shade)
         if not isinstance(self.shading, Shading):
             raise _type_error("shading", "a ukiyoe.Shading (e.g. Shading.PHONG)", self.shading)
-        _set(self, "_desc", ("bokashi2", self.shading.value, shade))
-
-    def _native(self) -> tuple[Any, ...]:
-        return self._desc
 
 
 Fill = Union[Flat, Pattern, Bokashi1, Bokashi2]
@@ -410,7 +390,6 @@ class LineStyle:
     silhouettes: bool = True
     brush: Texture | np.ndarray | None = None
     enabled: bool = True
-    _desc: tuple[Any, ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         ink = rgb(self.ink, "ink")
@@ -429,26 +408,7 @@ class LineStyle:
             _set(self, name, _flag(name, getattr(self, name)))
         if self.brush is not None:
             _set(self, "brush", _texture("brush", self.brush))
-        brush = self.brush.rgba if isinstance(self.brush, Texture) else None
-        desc = (
-            self.enabled,
-            ink,
-            brush,
-            (self.boundaries, self.creases, self.silhouettes),
-            self.crease_angle_deg,
-            self.search_width_px,
-            self.max_misses,
-            self.link_depth,
-            self.max_link_angle_deg,
-            self.stroke_width_px,
-            self.min_length_px,
-            self.scale_limit,
-        )
-        _set(self, "_desc", desc)
-        _ukiyoe.validate_line_style(desc)
-
-    def _native(self) -> tuple[Any, ...]:
-        return self._desc
+        _ukiyoe.validate_line_style(self)
 
 
 # Pigments of Edo-period prints: Prussian blue, vermilion, ochre, sage, safflower pink, sumi grey.

@@ -103,7 +103,7 @@ def show(
         raise ValueError(f"camera must be a ukiyoe.Camera, got {type(camera).__name__}")
     options = _options(width, height, reference_scale, paper, background, 8, 1.5)
     if camera is None and scene.bounds() is not None:
-        camera = Camera.fit(scene, aspect=options[0] / options[1])
+        camera = Camera.fit(scene, aspect=options["width"] / options["height"])
     if frames is not None and _count("frames", frames) < 1:
         raise ValueError(f"frames must be at least 1, got {frames}")
     if not isinstance(vsync, bool):

@@ -13,10 +13,8 @@ use ukiyoe_core::scene::Scene;
 use ukiyoe_core::trace::TracedEdges;
 use ukiyoe_core::Result;
 
-use crate::convert::{
-    id_image_from, polylines_out, rows_array, timings_out, CameraDesc, PolylineOut, SceneDesc,
-    TimingsOut,
-};
+use crate::arrays::{id_image_from, rows_array};
+use crate::convert::{polylines_out, timings_out, CameraDesc, PolylineOut, SceneDesc, TimingsOut};
 use crate::error::guard;
 
 /// One object's important edges: (object, id_offset, local ids (k,) uint32, kinds (k,) uint8).
@@ -37,7 +35,7 @@ type TracedOut<'py> = (u32, Bound<'py, PyArray3<f32>>, Bound<'py, PyArray2<bool>
 type StripsOut<'py> = (Bound<'py, PyArray2<u32>>, Bound<'py, PyArray2<u32>>);
 
 fn core_inputs(scene: SceneDesc<'_>, camera: CameraDesc) -> PyResult<(Scene, Camera)> {
-    let scene = scene.into_core()?;
+    let scene = scene.into_core();
     let camera = guard(|| camera.to_core())?;
     Ok((scene, camera))
 }
@@ -88,7 +86,7 @@ pub fn important_edges<'py>(
 /// The largest edge id of a scene (ids run from 1 to it).
 #[pyfunction]
 pub fn max_edge_id(scene: SceneDesc<'_>) -> PyResult<u32> {
-    let scene = scene.into_core()?;
+    let scene = scene.into_core();
     Ok(guard(|| Ok(lines::max_edge_id(&scene)))?)
 }
 

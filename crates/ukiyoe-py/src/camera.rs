@@ -5,9 +5,8 @@ use pyo3::prelude::*;
 use ukiyoe_core::camera::{Camera, PixelGrid, Projector};
 use ukiyoe_core::Error;
 
-use crate::convert::{
-    camera_out, mat4_from_rows, points3, projection, rows_array, CameraDesc, CameraOut,
-};
+use crate::arrays::{points3, rows_array};
+use crate::convert::{camera_out, mat4_from_rows, projection, CameraDesc, CameraOut};
 use crate::error::guard;
 
 /// Checks a camera description (eye ≠ target, up not along the view, near < far, ...).

@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use ukiyoe_core::coherence::Coherence;
 use ukiyoe_core::link::Polyline;
 
-use crate::convert::contiguous;
+use crate::arrays::contiguous;
 
 /// One stroke: ((k, 2) float32 points, (m,) uint32 edge ids, (m,) float32 brush coordinates).
 type StrokeIn<'py> = (

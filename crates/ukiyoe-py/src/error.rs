@@ -45,6 +45,11 @@ impl From<BindError> for PyErr {
     }
 }
 
+/// A core error as the Python exception the one mapping gives it.
+pub fn core_error(error: Error) -> PyErr {
+    BindError::Core(error).into()
+}
+
 /// Runs a core call, turning a panic into [`BindError::Panic`] so that Python never sees
 /// a `PanicException`.
 pub fn guard<T>(call: impl FnOnce() -> ukiyoe_core::Result<T>) -> BindResult<T> {

@@ -3,10 +3,13 @@
 //! map to Python exceptions in `error.rs`. The public API is the `ukiyoe` Python package.
 
 mod analysis;
+mod arrays;
 mod camera;
 mod coherence;
 mod convert;
 mod error;
+mod image;
+mod mesh;
 mod renderer;
 mod scene;
 mod viewer;
@@ -23,11 +26,15 @@ mod _ukiyoe {
     #[pymodule_export]
     use super::error::_raise_for_test;
     #[pymodule_export]
+    use super::image::PyImage;
+    #[pymodule_export]
+    use super::mesh::PyMesh;
+    #[pymodule_export]
     use super::renderer::{list_adapters, validate_render_options, PyRenderer};
     #[pymodule_export]
     use super::scene::{
         scene_bounds, validate_colour_style, validate_line_style, validate_scene,
-        validate_transform, PyMesh,
+        validate_transform,
     };
     #[pymodule_export]
     use super::viewer::show;

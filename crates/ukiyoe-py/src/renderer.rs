@@ -8,27 +8,40 @@ use ukiyoe_core::frame::RenderOptions;
 use ukiyoe_core::render::Renderer;
 use ukiyoe_core::style::Rgb;
 
-use crate::convert::{
-    id_array, polylines_out, rgba_array, timings_out, CameraDesc, PolylineOut, SceneDesc,
-    TimingsOut,
-};
+use crate::arrays::{id_array, rgba_array};
+use crate::convert::{polylines_out, timings_out, CameraDesc, PolylineOut, SceneDesc, TimingsOut};
 use crate::error::{guard, BindResult};
 
-/// Renderer options: (width, height, reference_scale, paper, background, depth_bias,
-/// depth_bias_slope), as `ukiyoe.renderer` builds them.
-pub type OptionsDesc = (u32, u32, f32, bool, Rgb, i32, f32);
+/// Renderer options, by name: `ukiyoe.renderer` gives a dict of `width`, `height`,
+/// `reference_scale`, `paper`, `background`, `depth_bias` and `depth_bias_slope`.
+#[derive(FromPyObject)]
+pub struct OptionsDesc {
+    #[pyo3(item)]
+    width: u32,
+    #[pyo3(item)]
+    height: u32,
+    #[pyo3(item)]
+    reference_scale: f32,
+    #[pyo3(item)]
+    paper: bool,
+    #[pyo3(item)]
+    background: Rgb,
+    #[pyo3(item)]
+    depth_bias: i32,
+    #[pyo3(item)]
+    depth_bias_slope: f32,
+}
 
 /// The core options an [`OptionsDesc`] describes.
 pub fn render_options(desc: OptionsDesc) -> RenderOptions {
-    let (width, height, reference_scale, paper, background, depth_bias, depth_bias_slope) = desc;
     RenderOptions {
-        width,
-        height,
-        reference_scale,
-        paper,
-        background,
-        depth_bias,
-        depth_bias_slope,
+        width: desc.width,
+        height: desc.height,
+        reference_scale: desc.reference_scale,
+        paper: desc.paper,
+        background: desc.background,
+        depth_bias: desc.depth_bias,
+        depth_bias_slope: desc.depth_bias_slope,
     }
 }
 
@@ -136,7 +149,7 @@ impl PyRenderer {
         camera: CameraDesc,
         keep_ids: bool,
     ) -> PyResult<FrameOut<'py>> {
-        let scene = scene.into_core()?;
+        let scene = scene.into_core();
         let camera = guard(|| camera.to_core())?;
         let frame = py.detach(|| self.with(|r| r.render_frame(&scene, &camera, keep_ids)))?;
         Ok((
@@ -154,7 +167,7 @@ impl PyRenderer {
         scene: SceneDesc<'py>,
         camera: CameraDesc,
     ) -> PyResult<Bound<'py, PyArray2<u32>>> {
-        let scene = scene.into_core()?;
+        let scene = scene.into_core();
         let camera = guard(|| camera.to_core())?;
         let ids = py.detach(|| self.with(|r| r.reference_image(&scene, &camera)))?;
         id_array(py, ids)
@@ -167,7 +180,7 @@ impl PyRenderer {
         scene: SceneDesc<'py>,
         camera: CameraDesc,
     ) -> PyResult<Bound<'py, PyArray3<u8>>> {
-        let scene = scene.into_core()?;
+        let scene = scene.into_core();
         let camera = guard(|| camera.to_core())?;
         let (width, height, image) = py.detach(|| {
             self.with(|r| {

@@ -28,7 +28,7 @@ pub fn show(
     screenshot: Option<PathBuf>,
     title: String,
 ) -> PyResult<ReportOut> {
-    let scene = scene.into_core()?;
+    let scene = scene.into_core();
     let camera = camera.map(|c| guard(|| c.to_core())).transpose()?;
     let config = ViewerConfig {
         title,
