@@ -37,9 +37,21 @@ __all__ = [
     "Mesh",
     "show",
     "__version__",
+    "DEFAULT_DEPTH_BIAS",
+    "DEFAULT_LIGHT_OFFSET",
+    "STAGES",
+    "PAPER_COLOUR",
 ]
 
 __version__: str
+PAPER_COLOUR: list[float]
+"""The washi paper's colour (``frame::PAPER_COLOUR``)."""
+STAGES: list[str]
+"""Stage names of the timings, in pipeline order (``Timings::NAMES``)."""
+DEFAULT_LIGHT_OFFSET: list[float]
+"""Where the default light sits, in radii of the visible objects from their centre."""
+DEFAULT_DEPTH_BIAS: tuple[int, float]
+"""The reference pass's default depth bias: (constant, slope-scaled)."""
 
 _Vec3 = tuple[float, float, float]
 _RGB = tuple[float, float, float]

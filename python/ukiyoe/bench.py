@@ -100,9 +100,7 @@ def _tower() -> Scene:
 
 
 def _model(path: str | os.PathLike[str]) -> Scene:
-    scene = Scene()
-    scene.add_mesh(path)
-    return _styled(scene)
+    return Scene.from_model(path, Preset.EDO)
 
 
 def paper_scenes() -> list[tuple[str, Scene]]:

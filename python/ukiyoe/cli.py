@@ -466,11 +466,7 @@ def _model_scene(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     from .styles import Preset
 
     preset = Preset.from_name(args.style)
-    scene = Scene()
-    scene.add_mesh(args.model)
-    preset.apply(scene)
-    scene.add_default_light()
-    return scene, preset
+    return Scene.from_model(args.model, preset), preset
 
 
 def _renderer(args: argparse.Namespace, preset):  # type: ignore[no-untyped-def]
@@ -532,6 +528,7 @@ def _turntable(args: argparse.Namespace) -> int:
 
 def _view(args: argparse.Namespace) -> int:
     from ._files import atomic_outputs
+    from .styles import Preset
     from .viewer import view_model
 
     def run(screenshot: Path | None):  # type: ignore[no-untyped-def]
@@ -541,7 +538,7 @@ def _view(args: argparse.Namespace) -> int:
             frames=args.frames,
             screenshot=screenshot,
             vsync=not args.no_vsync,
-            style=args.style,
+            preset=Preset.from_name(args.style),
             reference_scale=args.reference_scale,
         )
 

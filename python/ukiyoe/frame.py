@@ -12,24 +12,13 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from . import _ukiyoe
 from .styles import RGB
 
 __all__ = ["Frame", "Stroke", "STAGES"]
 
-STAGES = (
-    "important_edges",
-    "reference",
-    "reference_readback",
-    "scan",
-    "trace",
-    "link",
-    "strips",
-    "colour",
-    "strokes",
-    "final_readback",
-    "total",
-)
-"""Names of :attr:`Frame.timings`, in pipeline order."""
+STAGES: tuple[str, ...] = tuple(_ukiyoe.STAGES)
+"""Names of :attr:`Frame.timings`, in pipeline order (the core's list)."""
 
 
 def _no_arcs() -> np.ndarray:

@@ -12,11 +12,13 @@ from .camera import Camera
 from .errors import _type_error
 from .frame import Frame, Stroke
 from .scene import Scene, _native_view, _readonly
-from .styles import RGB, ColourLike, _count, _flag, _number, rgb
+from .styles import PAPER_COLOUR, RGB, ColourLike, _count, _flag, _number, rgb
 
 __all__ = ["Renderer", "AdapterInfo", "list_adapters", "PAPER_COLOUR"]
 
-PAPER_COLOUR: RGB = (0.96, 0.93, 0.86)
+_DEPTH_BIAS, _DEPTH_BIAS_SLOPE = _ukiyoe.DEFAULT_DEPTH_BIAS
+"""The core's reference-pass depth bias defaults (constant, slope-scaled)."""
+
 """The default background: unbleached washi."""
 
 
@@ -80,8 +82,8 @@ class Renderer:
         reference_scale: float = 1.0,
         paper: bool = True,
         background: ColourLike = PAPER_COLOUR,
-        depth_bias: int = 8,
-        depth_bias_slope: float = 1.5,
+        depth_bias: int = _DEPTH_BIAS,
+        depth_bias_slope: float = _DEPTH_BIAS_SLOPE,
         coherent: bool = True,
     ) -> None:
         options = _options(

@@ -28,6 +28,7 @@ from .styles import (
     Flat,
     LineStyle,
     Noise,
+    Preset,
     _f32_rows,
     _flag,
     _number,
@@ -590,6 +591,20 @@ class Scene:
         self.objects: list[SceneObject] = []
         self.lights: list[Light] = []
 
+    @classmethod
+    def from_model(
+        cls, source: str | os.PathLike[str] | Mesh | trimesh.Trimesh, preset: Preset = Preset.EDO
+    ) -> Scene:
+        """A scene of one model (a file's parts become objects) styled by ``preset``, with
+        the default light: what ``ukiyoe render``, ``ukiyoe view`` and the benchmarks draw."""
+        if not isinstance(preset, Preset):
+            raise _type_error("preset", "a ukiyoe.Preset (e.g. Preset.EDO)", preset)
+        scene = cls()
+        scene.add_mesh(source)
+        preset.apply(scene)
+        scene.add_default_light()
+        return scene
+
     def add_mesh(
         self,
         source: str | os.PathLike[str] | Mesh | trimesh.Trimesh | tuple[Any, Any],
@@ -663,8 +678,8 @@ class Scene:
         if bounds is None:
             raise ValueError("cannot place a default light in a scene with no visible objects")
         centre, radius = bounds
-        position = np.asarray(centre, dtype=np.float64) + radius * np.array([-2.0, 3.0, 2.5])
-        return self.add_light(position)
+        offset = np.asarray(_ukiyoe.DEFAULT_LIGHT_OFFSET, dtype=np.float64)
+        return self.add_light(np.asarray(centre, dtype=np.float64) + radius * offset)
 
     def bounds(self) -> tuple[np.ndarray, float] | None:
         """``(centre (3,) float32, radius)`` of a sphere holding every visible object, in

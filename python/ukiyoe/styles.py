@@ -13,7 +13,7 @@ import math
 import numbers
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Union
+from typing import TYPE_CHECKING, Any, Union, cast
 
 import numpy as np
 
@@ -425,7 +425,9 @@ _NIGHT_PALETTE: tuple[tuple[RGB, RGB], ...] = (
     ((0.75, 0.60, 0.40), (0.15, 0.12, 0.15)),
     ((0.45, 0.55, 0.60), (0.06, 0.09, 0.15)),
 )
-_PAPER: RGB = (0.96, 0.93, 0.86)
+# The core's f32 constant, to the digits an f32 holds (0.96, not 0.9599999785...).
+PAPER_COLOUR: RGB = cast(RGB, tuple(round(c, 6) for c in _ukiyoe.PAPER_COLOUR))
+"""The washi paper's colour (the core's), also the background where there is no paper."""
 
 
 class Preset(enum.Enum):
@@ -455,12 +457,12 @@ class Preset(enum.Enum):
     @property
     def background(self) -> RGB:
         """The renderer's background colour for this preset."""
-        return (0.09, 0.11, 0.20) if self is Preset.NIGHT else _PAPER
+        return (0.09, 0.11, 0.20) if self is Preset.NIGHT else PAPER_COLOUR
 
     def style(self, index: int) -> tuple[RGB, Fill, Noise, LineStyle]:
         """``(colour, fill, noise, lines)`` for the ``index``-th object of a scene."""
         if self is Preset.INK_ONLY:
-            return (_PAPER, Flat(), Noise(strength=0.0), LineStyle())
+            return (PAPER_COLOUR, Flat(), Noise(strength=0.0), LineStyle())
         if self is Preset.NIGHT:
             colour, shade = _NIGHT_PALETTE[index % len(_NIGHT_PALETTE)]
             fill: Fill = Bokashi1(shade=shade, rate=1.2)

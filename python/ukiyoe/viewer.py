@@ -30,6 +30,7 @@ Esc / Q              quit
 from __future__ import annotations
 
 import os
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,7 +38,7 @@ from typing import Union
 
 from . import _ukiyoe
 from .camera import Camera
-from .renderer import PAPER_COLOUR, _options
+from .renderer import _DEPTH_BIAS, _DEPTH_BIAS_SLOPE, PAPER_COLOUR, _options
 from .scene import Scene
 from .styles import ColourLike, Preset, _count
 
@@ -101,7 +102,9 @@ def show(
         raise ValueError(f"scene must be a ukiyoe.Scene, got {type(scene).__name__}")
     if camera is not None and not isinstance(camera, Camera):
         raise ValueError(f"camera must be a ukiyoe.Camera, got {type(camera).__name__}")
-    options = _options(width, height, reference_scale, paper, background, 8, 1.5)
+    options = _options(
+        width, height, reference_scale, paper, background, _DEPTH_BIAS, _DEPTH_BIAS_SLOPE
+    )
     if camera is None and scene.bounds() is not None:
         camera = Camera.fit(scene, aspect=options["width"] / options["height"])
     if frames is not None and _count("frames", frames) < 1:
@@ -130,16 +133,22 @@ def view_model(
     frames: int | None = None,
     screenshot: PathLike | None = None,
     vsync: bool = True,
-    style: str = "edo",
+    preset: Preset = Preset.EDO,
     reference_scale: float = 1.0,
+    style: str | None = None,
 ) -> ViewerReport:
-    """Opens the viewer on a model file styled by a :class:`ukiyoe.Preset` name, with a
-    default light; what ``ukiyoe view MODEL`` runs. See :func:`show`."""
-    preset = Preset.from_name(style)
-    scene = Scene()
-    scene.add_mesh(model)
-    preset.apply(scene)
-    scene.add_default_light()
+    """Opens the viewer on a model file styled by ``preset``, with the default light (see
+    :meth:`Scene.from_model`); what ``ukiyoe view MODEL`` runs. See :func:`show`.
+
+    ``style`` (a preset's name) is deprecated: pass ``preset``."""
+    if style is not None:
+        warnings.warn(
+            "view_model(style=...) is deprecated; pass preset=ukiyoe.Preset...",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        preset = Preset.from_name(style)
+    scene = Scene.from_model(model, preset)
     width, height = size
     return show(
         scene,

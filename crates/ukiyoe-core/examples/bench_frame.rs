@@ -7,18 +7,23 @@
 //! FILTER keeps the scenes whose name contains it; `--png DIR` also saves each scene's first
 //! frame. Models come from `../shared/models` and are skipped when absent.
 
+#[path = "../tests/support/mod.rs"]
+mod support;
+
 use std::f32::consts::PI;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
 
 use glam::{Mat4, Vec3};
-use ukiyoe_core::camera::{Camera, Projection};
+use ukiyoe_core::camera::Camera;
 use ukiyoe_core::frame::{RenderOptions, Timings};
 use ukiyoe_core::mesh::Mesh;
 use ukiyoe_core::render::{RenderContext, Renderer};
 use ukiyoe_core::scene::{Light, Object, Scene};
 use ukiyoe_core::style::{BuiltinPattern, ColourStyle, Fill, Noise, PatternSource, Rgb, Shading};
+
+use support::cuboid;
 
 const WARM_UP: usize = 3;
 
@@ -37,42 +42,12 @@ fn style(colour: Rgb, fill: Fill) -> ColourStyle {
     }
 }
 
-fn mesh(positions: &[[f32; 3]], triangles: &[[u32; 3]]) -> Result<Arc<Mesh>, String> {
-    Mesh::new(positions, triangles)
-        .map(Arc::new)
-        .map_err(|e| e.to_string())
-}
-
-fn cuboid(half: Vec3) -> Result<Arc<Mesh>, String> {
-    let p: Vec<[f32; 3]> = (0..8)
-        .map(|i| {
-            let s = |bit: u32| if i & bit != 0 { 1.0 } else { -1.0 };
-            (Vec3::new(s(1), s(2), s(4)) * half).to_array()
-        })
-        .collect();
-    let t = [
-        [0, 2, 3],
-        [0, 3, 1],
-        [4, 5, 7],
-        [4, 7, 6],
-        [0, 4, 6],
-        [0, 6, 2],
-        [1, 3, 7],
-        [1, 7, 5],
-        [0, 1, 5],
-        [0, 5, 4],
-        [2, 6, 7],
-        [2, 7, 3],
-    ];
-    mesh(&p, &t)
-}
-
 /// The paper's Figure 13a: a sphere-shaded cube, a tall Bokashi 1 box and a patterned box.
-fn boxes() -> Result<Scene, String> {
-    let mut tall = Object::new(cuboid(Vec3::new(0.6, 1.5, 0.6))?);
+fn boxes() -> Scene {
+    let mut tall = Object::new(cuboid(Vec3::new(0.6, 1.5, 0.6)));
     tall.transform = Mat4::from_translation(Vec3::new(-1.0, 0.5, -1.3));
     tall.colour = style(VERMILION, Fill::bokashi1([0.30, 0.08, 0.10]));
-    let mut cube = Object::new(cuboid(Vec3::splat(0.7))?);
+    let mut cube = Object::new(cuboid(Vec3::splat(0.7)));
     cube.transform = Mat4::from_translation(Vec3::new(1.2, -0.3, 0.1)) * Mat4::from_rotation_y(0.5);
     cube.colour = style(
         PINE,
@@ -81,7 +56,7 @@ fn boxes() -> Result<Scene, String> {
             shade: [0.08, 0.22, 0.20],
         },
     );
-    let mut patterned = Object::new(cuboid(Vec3::new(1.2, 0.35, 0.8))?);
+    let mut patterned = Object::new(cuboid(Vec3::new(1.2, 0.35, 0.8)));
     patterned.transform = Mat4::from_translation(Vec3::new(-0.3, -0.65, 1.3));
     patterned.colour = style(
         OCHRE,
@@ -91,10 +66,10 @@ fn boxes() -> Result<Scene, String> {
             scale: 1.0,
         },
     );
-    Ok(Scene {
+    Scene {
         objects: vec![tall, cube, patterned],
         lights: vec![],
-    })
+    }
 }
 
 /// Rings of `segments` vertices at the given (radius, height) profile points, joined into
@@ -151,7 +126,7 @@ fn tower() -> Result<Scene, String> {
         .map(|k| (0.12 - k as f32 * 0.028, y + k as f32 * 0.25))
         .collect();
     lathe(&spire, segments, &mut p, &mut t);
-    let mut pagoda = Object::new(mesh(&p, &t)?);
+    let mut pagoda = Object::new(Arc::new(Mesh::new(&p, &t).map_err(|e| e.to_string())?));
     pagoda.colour = style(
         VERMILION,
         Fill::Bokashi2 {
@@ -166,38 +141,8 @@ fn tower() -> Result<Scene, String> {
     })
 }
 
-fn models_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models")
-}
-
-/// A shared model merged into one mesh; `Ok(None)` when the file is absent.
-fn load_model(name: &str) -> Result<Option<Arc<Mesh>>, String> {
-    let path = models_dir().join(format!("{name}.obj"));
-    if !path.exists() {
-        return Ok(None);
-    }
-    let options = tobj::LoadOptions {
-        triangulate: true,
-        single_index: false,
-        ..Default::default()
-    };
-    let (models, _) = tobj::load_obj(&path, &options).map_err(|e| format!("{name}: {e}"))?;
-    let (mut positions, mut triangles) = (Vec::<[f32; 3]>::new(), Vec::<[u32; 3]>::new());
-    for m in models {
-        let base = positions.len() as u32;
-        positions.extend(m.mesh.positions.chunks_exact(3).map(|p| [p[0], p[1], p[2]]));
-        triangles.extend(
-            m.mesh
-                .indices
-                .chunks_exact(3)
-                .map(|t| [base + t[0], base + t[1], base + t[2]]),
-        );
-    }
-    mesh(&positions, &triangles).map(Some)
-}
-
 fn model_scene(name: &str, colour: ColourStyle) -> Result<Option<Scene>, String> {
-    Ok(load_model(name)?.map(|m| {
+    Ok(support::load_model(name)?.map(|m| {
         let mut object = Object::new(m);
         object.colour = colour;
         Scene {
@@ -245,7 +190,7 @@ fn cases(filter: &str) -> Result<Vec<Case>, String> {
     };
     let mut scenes: Vec<(&'static str, Option<Scene>)> = vec![
         ("empty", Some(Scene::default())),
-        ("boxes", Some(boxes()?)),
+        ("boxes", Some(boxes())),
         (
             "magnolia",
             model_scene("magnolia", sphere_shading(MAGNOLIA, [0.62, 0.36, 0.50]))?,
@@ -268,7 +213,10 @@ fn cases(filter: &str) -> Result<Vec<Case>, String> {
     let mut out = Vec::new();
     for (name, scene) in scenes {
         let Some(scene) = scene else {
-            eprintln!("skipping {name}: not in {}", models_dir().display());
+            eprintln!(
+                "skipping {name}: not in {}",
+                support::models_dir().display()
+            );
             continue;
         };
         let empty = scene.objects.is_empty();
@@ -292,16 +240,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 fn camera_for(scene: &Scene, width: u32, height: u32) -> Result<Camera, String> {
-    let (centre, radius) = scene.bounding_sphere().unwrap_or((Vec3::ZERO, 1.0));
-    Camera::fit(
-        centre,
-        radius,
-        30.0,
-        20.0,
-        Projection::default(),
-        width as f32 / height as f32,
-    )
-    .map_err(|e| e.to_string())
+    support::fit_scene(scene, 30.0, 20.0, width as f32 / height as f32).map_err(|e| e.to_string())
 }
 
 struct Args {
@@ -341,18 +280,8 @@ fn save(dir: &Path, name: &str, image: &[u8], width: u32, height: u32) -> Result
         .map_err(|e| format!("{}: {e}", path.display()))
 }
 
-const STAGES: [&str; 10] = [
-    "important_edges",
-    "reference",
-    "reference_readback",
-    "scan",
-    "trace",
-    "link",
-    "strips",
-    "colour",
-    "strokes",
-    "final_readback",
-];
+/// Every stage but the total, which is printed by itself.
+const STAGES: &[&str] = Timings::NAMES.split_last().unwrap().1;
 
 fn run() -> Result<(), String> {
     let args = parse_args()?;

@@ -2,45 +2,17 @@
 //!
 //! `cargo run --release --example render -- MODEL.obj out.png [WIDTH HEIGHT]`
 
+#[path = "../tests/support/mod.rs"]
+mod support;
+
+use std::path::Path;
 use std::process::ExitCode;
 use std::sync::Arc;
 
 use glam::Vec3;
-use ukiyoe_core::camera::{Camera, Projection};
 use ukiyoe_core::frame::RenderOptions;
-use ukiyoe_core::mesh::Mesh;
 use ukiyoe_core::render::Renderer;
 use ukiyoe_core::scene::{Light, Object, Scene};
-
-/// Every part of an OBJ file merged into one mesh.
-fn load_obj(path: &str) -> Result<Mesh, String> {
-    let options = tobj::LoadOptions {
-        triangulate: true,
-        single_index: false,
-        ..Default::default()
-    };
-    let (models, _) = tobj::load_obj(path, &options).map_err(|e| format!("{path}: {e}"))?;
-    let mut positions: Vec<[f32; 3]> = Vec::new();
-    let mut triangles: Vec<[u32; 3]> = Vec::new();
-    for model in models {
-        let base = positions.len() as u32;
-        positions.extend(
-            model
-                .mesh
-                .positions
-                .chunks_exact(3)
-                .map(|p| [p[0], p[1], p[2]]),
-        );
-        triangles.extend(
-            model
-                .mesh
-                .indices
-                .chunks_exact(3)
-                .map(|t| [base + t[0], base + t[1], base + t[2]]),
-        );
-    }
-    Mesh::new(&positions, &triangles).map_err(|e| format!("{path}: {e}"))
-}
 
 fn parse_size(args: &[String]) -> Result<(u32, u32), String> {
     match args {
@@ -58,7 +30,7 @@ fn run(args: &[String]) -> Result<(), String> {
         return Err("usage: render MODEL.obj out.png [WIDTH HEIGHT]".into());
     };
     let (width, height) = parse_size(size)?;
-    let mesh = Arc::new(load_obj(model)?);
+    let mesh = Arc::new(support::load_obj(Path::new(model))?);
     let (centre, radius) = (mesh.centre(), mesh.radius());
     let scene = Scene {
         objects: vec![Object::new(mesh)],
@@ -67,15 +39,8 @@ fn run(args: &[String]) -> Result<(), String> {
             strength: 20.0 * radius * radius,
         }],
     };
-    let camera = Camera::fit(
-        centre,
-        radius,
-        30.0,
-        20.0,
-        Projection::default(),
-        width as f32 / height as f32,
-    )
-    .map_err(|e| e.to_string())?;
+    let camera = support::fit_scene(&scene, 30.0, 20.0, width as f32 / height as f32)
+        .map_err(|e| e.to_string())?;
     let mut renderer = Renderer::new(RenderOptions {
         width,
         height,

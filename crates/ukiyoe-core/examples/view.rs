@@ -8,11 +8,13 @@
 //! With `--frames N` it runs N frames of the scripted orbit, saves the last one to
 //! `--screenshot` if given, prints the measured fps and median stage times, and exits.
 
-use std::path::PathBuf;
+#[path = "../tests/support/mod.rs"]
+mod support;
+
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
 
-use ukiyoe_core::mesh::Mesh;
 use ukiyoe_core::scene::{Object, Scene};
 use ukiyoe_core::viewer::{self, ViewerConfig};
 use ukiyoe_core::{Error, Result};
@@ -66,26 +68,8 @@ fn parse_args(mut args: impl Iterator<Item = String>) -> std::result::Result<Arg
 }
 
 /// Every part of the OBJ file as one object.
-fn load_scene(path: &PathBuf) -> Result<Scene> {
-    let options = tobj::LoadOptions {
-        triangulate: true,
-        ..Default::default()
-    };
-    let (models, _) = tobj::load_obj(path, &options)
-        .map_err(|e| Error::mesh(format!("cannot read {}: {e}", path.display())))?;
-    let mut positions = Vec::new();
-    let mut triangles = Vec::new();
-    for model in &models {
-        let base = positions.len() as u32;
-        let m = &model.mesh;
-        positions.extend(m.positions.chunks_exact(3).map(|p| [p[0], p[1], p[2]]));
-        triangles.extend(
-            m.indices
-                .chunks_exact(3)
-                .map(|t| [base + t[0], base + t[1], base + t[2]]),
-        );
-    }
-    let mesh = Mesh::new(&positions, &triangles)?;
+fn load_scene(path: &Path) -> Result<Scene> {
+    let mesh = support::load_obj(path).map_err(|e| Error::mesh(format!("cannot read {e}")))?;
     Ok(Scene {
         objects: vec![Object::new(Arc::new(mesh))],
         lights: Vec::new(),

@@ -26,23 +26,42 @@ pub struct Timings {
 }
 
 impl Timings {
+    /// The stage names, in pipeline order (the one list: Python's `ukiyoe.STAGES` is this).
+    pub const NAMES: [&'static str; 11] = [
+        "important_edges",
+        "reference",
+        "reference_readback",
+        "scan",
+        "trace",
+        "link",
+        "strips",
+        "colour",
+        "strokes",
+        "final_readback",
+        "total",
+    ];
+
     /// Stage names and values in pipeline order.
     pub fn stages(&self) -> [(&'static str, f64); 11] {
-        [
-            ("important_edges", self.important_edges),
-            ("reference", self.reference),
-            ("reference_readback", self.reference_readback),
-            ("scan", self.scan),
-            ("trace", self.trace),
-            ("link", self.link),
-            ("strips", self.strips),
-            ("colour", self.colour),
-            ("strokes", self.strokes),
-            ("final_readback", self.final_readback),
-            ("total", self.total),
-        ]
+        let values = [
+            self.important_edges,
+            self.reference,
+            self.reference_readback,
+            self.scan,
+            self.trace,
+            self.link,
+            self.strips,
+            self.colour,
+            self.strokes,
+            self.final_readback,
+            self.total,
+        ];
+        std::array::from_fn(|i| (Self::NAMES[i], values[i]))
     }
 }
+
+/// The washi paper's colour, and the background where there is no paper.
+pub const PAPER_COLOUR: Rgb = [0.96, 0.93, 0.86];
 
 /// Largest output side accepted before the device's own limit is consulted.
 pub const MAX_IMAGE_SIDE: u32 = 16384;
@@ -71,7 +90,7 @@ impl Default for RenderOptions {
             height: 720,
             reference_scale: 1.0,
             paper: true,
-            background: [0.96, 0.93, 0.86],
+            background: PAPER_COLOUR,
             depth_bias: 8,
             depth_bias_slope: 1.5,
         }

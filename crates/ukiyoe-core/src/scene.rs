@@ -59,6 +59,10 @@ pub struct Light {
     pub strength: f32,
 }
 
+/// Where the default light sits, in radii of the visible objects from their centre: above,
+/// left of and in front of them, the classic print's sun.
+pub const DEFAULT_LIGHT_OFFSET: Vec3 = Vec3::new(-2.0, 3.0, 2.5);
+
 /// Everything that is drawn.
 #[derive(Debug, Clone, Default)]
 pub struct Scene {
@@ -105,6 +109,18 @@ impl Scene {
         Ok(())
     }
 
+    /// The light a scene gets when the user places none: at [`DEFAULT_LIGHT_OFFSET`] radii
+    /// from the centre of the visible objects, at full strength there (the squared distance,
+    /// eq. 8); `None` when nothing is visible.
+    pub fn default_light(&self) -> Option<Light> {
+        let (centre, radius) = self.bounding_sphere()?;
+        let offset = DEFAULT_LIGHT_OFFSET * radius;
+        Some(Light {
+            position: centre + offset,
+            strength: offset.length_squared(),
+        })
+    }
+
     /// A sphere holding every visible object, for framing; `None` for an empty scene.
     pub fn bounding_sphere(&self) -> Option<(Vec3, f32)> {
         let visible: Vec<&Object> = self.objects.iter().filter(|o| o.visible).collect();
@@ -124,5 +140,29 @@ impl Scene {
             .map(|o| o.world_centre().distance(centre) + o.world_radius())
             .fold(0.0f32, f32::max);
         Some((centre, radius.max(f32::MIN_POSITIVE)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use super::*;
+    use crate::mesh::Mesh;
+
+    #[test]
+    fn the_default_light_is_above_left_and_in_front_at_full_strength_at_the_centre() {
+        let mut scene = Scene::default();
+        assert!(scene.default_light().is_none());
+        let p = [[0., 0., 0.], [2., 0., 0.], [0., 2., 0.]];
+        scene
+            .objects
+            .push(Object::new(Arc::new(Mesh::new(&p, &[[0, 1, 2]]).unwrap())));
+        let (centre, radius) = scene.bounding_sphere().unwrap();
+        let light = scene.default_light().unwrap();
+        let offset = light.position - centre;
+        assert!((offset - DEFAULT_LIGHT_OFFSET * radius).length() < 1e-5);
+        assert!(offset.x < 0.0 && offset.y > 0.0 && offset.z > 0.0);
+        assert!((light.strength - offset.length_squared()).abs() < 1e-4);
     }
 }

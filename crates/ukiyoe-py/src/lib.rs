@@ -41,8 +41,20 @@ mod _ukiyoe {
 
     use pyo3::prelude::*;
 
+    /// The core's defaults, so that the Python package derives its own from them.
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
-        m.add("__version__", env!("CARGO_PKG_VERSION"))
+        use ukiyoe_core::frame::{RenderOptions, Timings, PAPER_COLOUR};
+        use ukiyoe_core::scene::DEFAULT_LIGHT_OFFSET;
+
+        let defaults = RenderOptions::default();
+        m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+        m.add("PAPER_COLOUR", PAPER_COLOUR)?;
+        m.add("STAGES", Timings::NAMES)?;
+        m.add("DEFAULT_LIGHT_OFFSET", DEFAULT_LIGHT_OFFSET.to_array())?;
+        m.add(
+            "DEFAULT_DEPTH_BIAS",
+            (defaults.depth_bias, defaults.depth_bias_slope),
+        )
     }
 }

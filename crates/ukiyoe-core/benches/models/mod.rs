@@ -1,61 +1,31 @@
 //! The shared test models as benchmark scenes (from `../shared/models` beside the project;
-//! each one missing is skipped with a message), framed as the benchmarks view them.
+//! each one missing is skipped with a message), framed as the benchmarks view them. Loading
+//! and framing are `tests/support`, shared with the tests and examples.
 
-use std::path::PathBuf;
+#[path = "../../tests/support/mod.rs"]
+mod support;
+
 use std::sync::Arc;
 use std::time::Duration;
 
 use criterion::measurement::WallTime;
 use criterion::{BenchmarkGroup, Criterion};
 
-use ukiyoe_core::camera::{Camera, PixelGrid, Projection};
+use ukiyoe_core::camera::{Camera, PixelGrid};
 use ukiyoe_core::mesh::Mesh;
 use ukiyoe_core::scene::{Object, Scene};
 
-fn models_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models")
-}
-
 /// All parts of a model merged into one mesh, or `None` (with a message) when unavailable.
 pub fn load(name: &str) -> Option<Arc<Mesh>> {
-    let path = models_dir().join(format!("{name}.obj"));
-    if !path.exists() {
-        eprintln!("skipping {name}: {} not found", path.display());
-        return None;
-    }
-    let options = tobj::LoadOptions {
-        triangulate: true,
-        single_index: false,
-        ..Default::default()
-    };
-    let (models, _) = match tobj::load_obj(&path, &options) {
-        Ok(loaded) => loaded,
-        Err(e) => {
-            eprintln!("skipping {name}: {e}");
-            return None;
+    match support::load_model(name) {
+        Ok(Some(mesh)) => Some(mesh),
+        Ok(None) => {
+            eprintln!(
+                "skipping {name}: {} not found",
+                support::model_path(name).display()
+            );
+            None
         }
-    };
-    let mut positions: Vec<[f32; 3]> = Vec::new();
-    let mut triangles: Vec<[u32; 3]> = Vec::new();
-    for model in models {
-        let base = positions.len() as u32;
-        positions.extend(
-            model
-                .mesh
-                .positions
-                .chunks_exact(3)
-                .map(|p| [p[0], p[1], p[2]]),
-        );
-        triangles.extend(
-            model
-                .mesh
-                .indices
-                .chunks_exact(3)
-                .map(|t| [base + t[0], base + t[1], base + t[2]]),
-        );
-    }
-    match Mesh::new(&positions, &triangles) {
-        Ok(mesh) => Some(Arc::new(mesh)),
         Err(e) => {
             eprintln!("skipping {name}: {e}");
             None
@@ -75,16 +45,8 @@ pub fn framed(mesh: Arc<Mesh>, grid: PixelGrid) -> (Scene, Camera) {
 
 /// `scene` framed by `Camera::fit` from `azimuth_deg`, 20° up.
 pub fn orbit_camera(scene: &Scene, azimuth_deg: f32, grid: PixelGrid) -> Camera {
-    let (centre, radius) = scene.bounding_sphere().expect("one visible object");
-    Camera::fit(
-        centre,
-        radius,
-        azimuth_deg,
-        20.0,
-        Projection::default(),
-        grid.aspect(),
-    )
-    .expect("a valid framing")
+    assert!(scene.bounding_sphere().is_some(), "one visible object");
+    support::fit_scene(scene, azimuth_deg, 20.0, grid.aspect()).expect("a valid framing")
 }
 
 pub fn grid(width: u32, height: u32) -> PixelGrid {

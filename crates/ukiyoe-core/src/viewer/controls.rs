@@ -1,11 +1,9 @@
 //! The viewer's keyboard controls: which key does what, and how each edit changes the scene and
 //! the render options. Plain functions on plain data, so they are unit-tested without a window.
 
-use glam::Vec3;
-
 use crate::frame::RenderOptions;
 use crate::params::{LineParams, MAX_LINK_DEPTH, MAX_MISSES, MAX_SEARCH_WIDTH_PX};
-use crate::scene::{Light, Scene};
+use crate::scene::Scene;
 use crate::style::{BuiltinPattern, Fill, PatternSource, Rgb, Shading};
 
 /// A key press, independent of the windowing library.
@@ -294,20 +292,9 @@ impl Controls {
         };
         let bokashi = !matches!(next, ColourKind::Flat | ColourKind::Pattern);
         if bokashi && scene.lights.is_empty() {
-            scene.lights.push(default_light(scene));
+            scene.lights.extend(scene.default_light());
         }
         true
-    }
-}
-
-/// A light above, right of and in front of the scene, its strength giving a falloff factor of
-/// 1 at the scene centre, so Bokashi fills show without the user placing a light.
-pub fn default_light(scene: &Scene) -> Light {
-    let (centre, radius) = scene.bounding_sphere().unwrap_or((Vec3::ZERO, 1.0));
-    let offset = Vec3::new(2.0, 3.0, 2.5) * radius;
-    Light {
-        position: centre + offset,
-        strength: offset.length_squared(),
     }
 }
 

@@ -1,0 +1,109 @@
+//! Whole frames: the same frame twice, the reference depth reused, meshes cached on the GPU,
+//! and the plain shaded render.
+
+use std::collections::BTreeSet;
+use std::sync::Arc;
+
+use glam::{Mat4, Vec3};
+use ukiyoe_core::frame::RenderOptions;
+use ukiyoe_core::render::Renderer;
+use ukiyoe_core::scene::Object;
+
+use crate::common::{
+    boxes, context, fit, model, no_paper, options, renderer, renderer_with, scene_of, H, W,
+};
+use crate::support::{cuboid, sphere};
+
+#[test]
+fn the_same_frame_twice_is_byte_identical() {
+    let Some(mut r) = renderer() else { return };
+    let scene = boxes();
+    let camera = fit(&scene, 35.0, 25.0);
+    let a = r.render_frame(&scene, &camera, true).unwrap();
+    let b = r.render_frame(&scene, &camera, true).unwrap();
+    assert_eq!(a.image.len(), (W * H * 4) as usize);
+    assert!(a.image == b.image, "images differ");
+    assert_eq!(a.polylines, b.polylines);
+    assert_eq!(a.ids, b.ids);
+    // A second renderer on the same device gives the same bytes too.
+    let mut other = renderer().unwrap();
+    assert!(other.render_frame(&scene, &camera, false).unwrap().image == a.image);
+    let t = a.timings;
+    for (stage, ms) in t.stages() {
+        assert!(ms >= 0.0 && ms.is_finite(), "{stage}: {ms}");
+    }
+    assert!(t.total >= t.reference + t.colour + t.strokes);
+}
+
+/// At reference scale 1 the colour pass starts from the reference depth (a free depth
+/// pre-pass); without lines, which are all the reference image changes, no pixel may differ
+/// from a frame that starts from a cleared depth buffer, whatever the depth bias.
+#[test]
+fn reusing_the_reference_depth_changes_no_pixel() {
+    let Some(context) = context() else { return };
+    let mut scene = boxes();
+    scene.objects.push(Object::new(
+        model("teapot").unwrap_or_else(|| sphere(16, 32)),
+    ));
+    scene.objects[3].transform =
+        Mat4::from_translation(Vec3::new(0.3, 0.2, 0.4)) * Mat4::from_scale(Vec3::splat(0.5));
+    for o in &mut scene.objects {
+        o.lines.enabled = false;
+    }
+    let camera = fit(&scene, 35.0, 25.0);
+    let render = |reference_scale: f32, depth_bias: i32, depth_bias_slope: f32| {
+        let options = RenderOptions {
+            reference_scale,
+            depth_bias,
+            depth_bias_slope,
+            ..options(W, H)
+        };
+        let mut r = Renderer::with_context(Arc::clone(&context), options).unwrap();
+        r.render_frame(&scene, &camera, false).unwrap().image
+    };
+    let fresh = render(0.5, 8, 1.5);
+    assert!(render(1.0, 8, 1.5) == fresh, "reused depth, default bias");
+    // Without any bias the reference depth equals the colour pass's own.
+    assert!(render(1.0, 0, 0.0) == fresh, "reused depth, no bias");
+    assert!(
+        render(1.0, -8, 0.0) == fresh,
+        "a negative bias is not reused"
+    );
+}
+
+#[test]
+fn meshes_are_uploaded_once_and_dropped_with_their_mesh() {
+    let Some(mut r) = renderer() else { return };
+    let shared = cuboid(Vec3::ONE);
+    let mut a = Object::new(Arc::clone(&shared));
+    a.transform = Mat4::from_translation(Vec3::X * -2.0);
+    let mut b = Object::new(Arc::clone(&shared));
+    b.transform = Mat4::from_translation(Vec3::X * 2.0);
+    let scene = scene_of(vec![a, b]);
+    let camera = fit(&scene, 30.0, 20.0);
+    r.render_frame(&scene, &camera, false).unwrap();
+    r.render_frame(&scene, &camera, false).unwrap();
+    assert_eq!(r.cached_meshes(), 1);
+    drop(scene);
+    drop(shared);
+    let other = scene_of(vec![Object::new(sphere(8, 16))]);
+    r.render_frame(&other, &camera, false).unwrap();
+    assert_eq!(r.cached_meshes(), 1);
+}
+
+#[test]
+fn plain_render_shades_the_mesh_over_the_background() {
+    let Some(mut r) = renderer_with(no_paper(W, H)) else {
+        return;
+    };
+    let scene = boxes();
+    let image = r.render_plain(&scene, &fit(&scene, 35.0, 25.0)).unwrap();
+    assert_eq!(image.len(), (W * H * 4) as usize);
+    let lumas: BTreeSet<u8> = image
+        .chunks(4)
+        .filter(|p| p[..3] != [255, 255, 255])
+        .map(|p| p[1])
+        .collect();
+    // Several faces at several angles give several shades.
+    assert!(lumas.len() >= 6, "{lumas:?}");
+}
