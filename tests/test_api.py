@@ -63,3 +63,34 @@ def test_enums_are_choices_not_strings() -> None:
     for enum_type in (ue.BuiltinPattern, ue.Shading, ue.Preset, ue.Projection):
         assert all(isinstance(m.value, str) for m in enum_type)
     assert ue.Projection("orthographic") is ue.Projection.ORTHOGRAPHIC
+
+
+def test_the_package_modules_import_one_way() -> None:
+    """Runtime imports between the package's modules form no cycle (imports under
+    ``TYPE_CHECKING`` are for annotations only and are left out)."""
+    import ast
+
+    package = Path(ue.__file__).parent
+    graph: dict[str, set[str]] = {}
+    for path in package.glob("*.py"):
+        tree = ast.parse(path.read_text())
+        typing_only = {
+            id(n)
+            for node in ast.walk(tree)
+            if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test)
+            for n in ast.walk(node)
+        }
+        graph[path.stem] = {
+            (node.module or "").split(".")[0] or alias.name
+            for node in ast.walk(tree)
+            if isinstance(node, ast.ImportFrom) and node.level == 1 and id(node) not in typing_only
+            for alias in node.names
+        } - {"_ukiyoe"}
+
+    def visit(module: str, trail: tuple[str, ...]) -> None:
+        assert module not in trail, " -> ".join((*trail, module))
+        for imported in graph.get(module, ()):
+            visit(imported, (*trail, module))
+
+    for module in graph:
+        visit(module, ())

@@ -9,20 +9,16 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from . import _ukiyoe
-from .errors import _g, _type_error
-from .styles import _F32_MAX, _count, _number, _numbers
-
-if TYPE_CHECKING:
-    from .scene import Scene
+from ._checks import Vec3, _count, _number, _point
+from .errors import _type_error
+from .scene import Scene, _matrix_rows, _positions, _shifted, _transform
 
 __all__ = ["Camera", "Projection"]
-
-Vec3 = tuple[float, float, float]
 
 
 class Projection(enum.Enum):
@@ -32,19 +28,6 @@ class Projection(enum.Enum):
     """A pinhole camera with a vertical field of view."""
     ORTHOGRAPHIC = "orthographic"
     """Parallel projection showing a fixed world height."""
-
-
-def _point(name: str, value: Any) -> Vec3:
-    """Three finite numbers (a point or a direction) as floats. InputTypeError for anything
-    that is not numbers, ValueError for another count or a non-finite coordinate."""
-    array = _numbers(name, value, "3 numbers (x, y, z)", (3,))
-    if not np.all(np.isfinite(array)) or np.any(np.abs(array) > _F32_MAX):
-        shown = ", ".join(_g(c) for c in array.tolist())
-        raise ValueError(
-            f"{name} must be finite, at most {_g(_F32_MAX)} in magnitude, got ({shown})"
-        )
-    x, y, z = (float(c) for c in array)
-    return (x, y, z)
 
 
 @dataclass(frozen=True)
@@ -140,8 +123,6 @@ class Camera:
         -Z from +Z) and ``elevation_deg`` above the horizon ((-90, 90)), for images of
         width/height ``aspect``. ValueError for a scene with no visible object.
         """
-        from .scene import Scene
-
         if not isinstance(scene, Scene):
             raise _type_error("scene", "a ukiyoe.Scene", scene)
         if not isinstance(projection, Projection):
@@ -183,8 +164,6 @@ class Camera:
         Returns ``(n, 3) float32``: pixel x, pixel y and depth in [0, 1]; rows of NaN for
         points outside the near/far range.
         """
-        from .scene import _matrix_rows, _positions, _shifted, _transform
-
         array = _positions(points, "points")
         origin = np.asarray(self.target)
         placed = np.eye(4) if transform is None else _transform(transform)

@@ -8,11 +8,12 @@ from typing import Any, cast
 import numpy as np
 
 from . import _ukiyoe
+from ._checks import _count, _flag, _number
 from .camera import Camera
 from .errors import _type_error
 from .frame import Frame, Stroke
 from .scene import Scene, _native_view, _readonly
-from .styles import PAPER_COLOUR, RGB, ColourLike, _count, _flag, _number, rgb
+from .styles import PAPER_COLOUR, RGB, ColourLike, rgb
 
 __all__ = ["Renderer", "AdapterInfo", "list_adapters", "PAPER_COLOUR"]
 

@@ -20,22 +20,9 @@ from typing import TYPE_CHECKING, Any, Optional
 import numpy as np
 
 from . import _ukiyoe
+from ._checks import _f32_rows, _flag, _number, _numbers, _point
 from .errors import InputTypeError, _g, _type_error
-from .styles import (
-    RGB,
-    ColourLike,
-    Fill,
-    Flat,
-    LineStyle,
-    Noise,
-    Preset,
-    _f32_rows,
-    _flag,
-    _number,
-    _numbers,
-    check_fill,
-    rgb,
-)
+from .styles import RGB, ColourLike, Fill, Flat, LineStyle, Noise, Preset, check_fill, rgb
 
 if TYPE_CHECKING:
     import trimesh
@@ -546,7 +533,6 @@ class Light:
     strength: float | None = None
 
     def __post_init__(self) -> None:
-        from .camera import _point
 
         object.__setattr__(self, "position", _point("light position", self.position))
         if self.strength is not None:

@@ -37,10 +37,11 @@ from pathlib import Path
 from typing import Union
 
 from . import _ukiyoe
+from ._checks import _count
 from .camera import Camera
 from .renderer import _DEPTH_BIAS, _DEPTH_BIAS_SLOPE, PAPER_COLOUR, _options
 from .scene import Scene
-from .styles import ColourLike, Preset, _count
+from .styles import ColourLike, Preset
 
 __all__ = ["ViewerReport", "show", "view_model"]
 
