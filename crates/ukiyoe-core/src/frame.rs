@@ -60,6 +60,11 @@ impl Timings {
     }
 }
 
+/// Milliseconds since `start`, as the timings count them.
+pub fn ms_since(start: std::time::Instant) -> f64 {
+    start.elapsed().as_secs_f64() * 1000.0
+}
+
 /// The washi paper's colour, and the background where there is no paper.
 pub const PAPER_COLOUR: Rgb = [0.96, 0.93, 0.86];
 

@@ -5,7 +5,7 @@ use std::time::Instant;
 
 use crate::camera::{Camera, PixelGrid, Projector};
 use crate::error::{Error, Result};
-use crate::frame::Timings;
+use crate::frame::{ms_since, Timings};
 use crate::important::{important_edges, ImportantEdges};
 use crate::link::{link, LinkObject, LinkParams, Polyline, VertexPixels};
 use crate::memory::ChainMemory;
@@ -242,10 +242,6 @@ fn keep_drawn(polylines: &mut Vec<Polyline>, strips: &mut Strips) {
         k += 1;
         index[k - 1].is_some()
     });
-}
-
-fn ms_since(start: Instant) -> f64 {
-    start.elapsed().as_secs_f64() * 1000.0
 }
 
 /// The whole analysis of a reference image `ids` rendered from `scene` and `camera` with the

@@ -2,15 +2,14 @@
 //! fill (flat, pattern, Bokashi 1 or 2) and screen-space noise, depth-tested, over the paper.
 
 use crate::error::Result;
-use crate::scene::Scene;
 use crate::style::{Fill, PatternSource, Shading};
 
-use super::bindings::{Bindings, Layouts};
+use super::bindings::Layouts;
 use super::context::RenderContext;
-use super::meshes::{MeshCache, POSITION_LAYOUT};
+use super::meshes::POSITION_LAYOUT;
 use super::pipelines::{
     build_pipeline, output_constants, target, triangles, FormatPipelines, PipelineKey,
-    PipelineParts,
+    PipelineParts, SceneDraw,
 };
 use super::reference::depth_stencil;
 
@@ -91,23 +90,16 @@ impl ColourPass {
 
     /// Draws the objects of `order` with their uniform slots, fills and patterns (user images
     /// must have been prepared in `bindings`).
-    #[allow(clippy::too_many_arguments)]
     pub fn draw(
         &mut self,
         device: &wgpu::Device,
         pass: &mut wgpu::RenderPass<'_>,
         format: wgpu::TextureFormat,
-        scene: &Scene,
-        order: &[usize],
-        meshes: &MeshCache,
-        bindings: &Bindings,
+        draw: &SceneDraw<'_>,
     ) {
+        let bindings = draw.bindings;
         pass.set_bind_group(0, &bindings.frame, &[]);
-        for &index in order {
-            let object = &scene.objects[index];
-            let Some(mesh) = meshes.get(&object.mesh) else {
-                continue;
-            };
+        for (index, object, mesh) in draw.objects() {
             let pattern = match &object.colour.fill {
                 Fill::Pattern {
                     source: PatternSource::Builtin(p),

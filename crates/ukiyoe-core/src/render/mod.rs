@@ -10,7 +10,6 @@ pub(crate) mod context;
 mod debug_ids;
 pub(crate) mod gpu_data;
 mod meshes;
-mod objects;
 mod paper;
 mod pipelines;
 mod plain;
@@ -19,7 +18,9 @@ mod reference;
 mod renderer;
 pub mod shaders;
 mod strokes;
+mod targets;
 mod textures;
+mod uniforms;
 
 pub use context::{list_adapters, AdapterSummary, RenderContext, ADAPTER_ENV};
 pub use renderer::{DebugView, Renderer, OUTPUT_FORMAT};

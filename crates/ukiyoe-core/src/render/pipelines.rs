@@ -9,9 +9,11 @@
 use std::collections::HashMap;
 
 use crate::error::Result;
+use crate::scene::{Object, Scene};
 
-use super::bindings::Layouts;
+use super::bindings::{Bindings, Layouts};
 use super::context::RenderContext;
+use super::meshes::{GpuMesh, MeshCache};
 
 /// Which faces a draw may skip: `Some` only for closed, consistently wound meshes.
 pub(crate) type Cull = Option<wgpu::Face>;
@@ -213,4 +215,25 @@ pub(crate) fn target_texture(
         usage,
         view_formats: &[],
     })
+}
+
+/// What a pass draws a scene with: its visible objects in draw order, their GPU meshes and
+/// the frame's bindings.
+pub(crate) struct SceneDraw<'a> {
+    pub scene: &'a Scene,
+    pub order: &'a [usize],
+    pub meshes: &'a MeshCache,
+    pub bindings: &'a Bindings,
+}
+
+impl<'a> SceneDraw<'a> {
+    /// Each object to draw, in order, with its index and GPU mesh (objects whose mesh is not
+    /// uploaded are skipped).
+    pub fn objects(&self) -> impl Iterator<Item = (usize, &'a Object, &'a GpuMesh)> + use<'a> {
+        let (scene, meshes) = (self.scene, self.meshes);
+        self.order.iter().filter_map(move |&index| {
+            let object = scene.objects.get(index)?;
+            Some((index, object, meshes.get(&object.mesh)?))
+        })
+    }
 }

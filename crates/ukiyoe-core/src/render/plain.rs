@@ -2,14 +2,13 @@
 //! one Lambert-shaded draw per object into the same targets as the print.
 
 use crate::error::Result;
-use crate::scene::Scene;
 
-use super::bindings::{Bindings, Layouts};
+use super::bindings::Layouts;
 use super::context::RenderContext;
-use super::meshes::{MeshCache, POSITION_LAYOUT};
+use super::meshes::POSITION_LAYOUT;
 use super::pipelines::{
     build_pipeline, output_constants, target, triangles, FormatPipelines, PipelineKey,
-    PipelineParts,
+    PipelineParts, SceneDraw,
 };
 use super::reference::depth_stencil;
 
@@ -53,22 +52,16 @@ impl PlainPass {
     }
 
     /// Draws the objects of `order`.
-    #[allow(clippy::too_many_arguments)]
     pub fn draw(
         &mut self,
         device: &wgpu::Device,
         pass: &mut wgpu::RenderPass<'_>,
         format: wgpu::TextureFormat,
-        scene: &Scene,
-        order: &[usize],
-        meshes: &MeshCache,
-        bindings: &Bindings,
+        draw: &SceneDraw<'_>,
     ) {
+        let bindings = draw.bindings;
         pass.set_bind_group(0, &bindings.frame, &[]);
-        for &index in order {
-            let Some(mesh) = meshes.get(&scene.objects[index].mesh) else {
-                continue;
-            };
+        for (index, _, mesh) in draw.objects() {
             let key = PipelineKey {
                 cull: mesh.cull,
                 ..PipelineKey::plain(format)

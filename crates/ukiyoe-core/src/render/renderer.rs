@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use crate::camera::{Camera, PixelGrid};
 use crate::error::{Error, Result};
-use crate::frame::{Frame, RenderOptions, Timings};
+use crate::frame::{ms_since, Frame, RenderOptions, Timings};
 use crate::lines::{self, ObjectEdges};
 use crate::link::Polyline;
 use crate::memory::ChainMemory;
@@ -20,13 +20,14 @@ use super::colour::ColourPass;
 use super::context::{AdapterSummary, RenderContext};
 use super::debug_ids::DebugIdsPass;
 use super::meshes::MeshCache;
-use super::objects::{draw_order, frame_uniforms, object_uniforms};
 use super::paper::{self, PaperPass};
-use super::pipelines::{begin_pass, target_texture};
+use super::pipelines::{begin_pass, SceneDraw};
 use super::plain::PlainPass;
 use super::readback::{padded_bytes_per_row, Readback};
-use super::reference::{depth_is_reusable, ReferencePass, DEPTH_FORMAT};
+use super::reference::{depth_is_reusable, ReferencePass};
 use super::strokes::StrokePass;
+use super::targets::{ground, Ground, OutputTargets, PaperSheet};
+use super::uniforms::{draw_order, frame_uniforms, object_uniforms};
 
 /// The format of the offscreen image: sRGB-encoded values stored as they are.
 pub const OUTPUT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -43,33 +44,14 @@ pub enum DebugView {
     PolylinesOnly,
 }
 
-/// How the paper (or background) gets under the print.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Ground {
-    /// A plain background: the render pass's clear.
-    Clear(wgpu::Color),
-    /// A copy of the cached paper sheet (a fullscreen draw costs as much as a frame on CPU
-    /// drivers; a copy is a memcpy).
-    Sheet,
-    /// The paper pass, for targets that cannot take the copy.
-    Draw,
-}
-
-fn srgb_to_linear(c: f32) -> f64 {
-    let c = c as f64;
-    if c <= 0.04045 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-
-/// The output colour and depth targets.
-#[derive(Debug)]
-struct OutputTargets {
-    colour: wgpu::Texture,
-    colour_view: wgpu::TextureView,
-    depth_view: wgpu::TextureView,
+/// Where and how a print is drawn: a target's view in `format`, what it shows, and whether
+/// it is copied for readback (the offscreen target only).
+#[derive(Clone, Copy)]
+struct DrawTarget<'a> {
+    view: &'a wgpu::TextureView,
+    format: wgpu::TextureFormat,
+    debug: DebugView,
+    readback: bool,
 }
 
 /// Renders scenes as ukiyo-e prints. Long-lived: pipelines, textures and mesh buffers are made
@@ -88,18 +70,13 @@ pub struct Renderer {
     plain: PlainPass,
     debug_ids: DebugIdsPass,
     output: Option<OutputTargets>,
-    /// The paper drawn once at the output size, copied under every frame.
-    sheet: Option<wgpu::Texture>,
+    sheet: PaperSheet,
     /// This frame's visible objects, nearest first.
     order: Vec<usize>,
     output_readback: Readback,
     /// Each object's chains in the last frame, when strokes are coherent.
     chains: ChainMemory,
     coherent: bool,
-}
-
-fn ms_since(start: Instant) -> f64 {
-    start.elapsed().as_secs_f64() * 1000.0
 }
 
 /// Checks options against the device: both images must fit its largest texture, and their
@@ -170,7 +147,7 @@ impl Renderer {
                 bindings,
                 meshes: MeshCache::default(),
                 output: None,
-                sheet: None,
+                sheet: PaperSheet::default(),
                 order: Vec::new(),
                 output_readback: Readback::default(),
                 chains: ChainMemory::default(),
@@ -256,113 +233,6 @@ impl Renderer {
         PixelGrid { width, height }
     }
 
-    fn ensure_output(&mut self) {
-        let (width, height) = (self.options.width, self.options.height);
-        if self
-            .output
-            .as_ref()
-            .is_some_and(|o| (o.colour.width(), o.colour.height()) == (width, height))
-        {
-            return;
-        }
-        let device = self.context.device();
-        let texture =
-            |label, format, usage| target_texture(device, label, (width, height), format, usage);
-        let colour = texture(
-            "output",
-            OUTPUT_FORMAT,
-            wgpu::TextureUsages::RENDER_ATTACHMENT
-                | wgpu::TextureUsages::COPY_SRC
-                | wgpu::TextureUsages::COPY_DST,
-        );
-        let depth = texture(
-            "output depth",
-            DEPTH_FORMAT,
-            wgpu::TextureUsages::RENDER_ATTACHMENT,
-        );
-        self.output = Some(OutputTargets {
-            colour_view: colour.create_view(&Default::default()),
-            depth_view: depth.create_view(&Default::default()),
-            colour,
-        });
-    }
-
-    fn ground(
-        &self,
-        format: wgpu::TextureFormat,
-        target: &wgpu::TextureView,
-        debug: DebugView,
-    ) -> Ground {
-        if debug == DebugView::ReferenceIds {
-            return Ground::Clear(wgpu::Color::BLACK);
-        }
-        if !self.options.paper {
-            let [r, g, b] = self.options.background;
-            // Clear values are linear on sRGB targets.
-            let encode = |c: f32| {
-                if format.is_srgb() {
-                    srgb_to_linear(c)
-                } else {
-                    c as f64
-                }
-            };
-            return Ground::Clear(wgpu::Color {
-                r: encode(r),
-                g: encode(g),
-                b: encode(b),
-                a: 1.0,
-            });
-        }
-        // The sheet is drawn in the target's own format, so a copy moves the same bytes.
-        let texture = target.texture();
-        if texture.format() == format && texture.usage().contains(wgpu::TextureUsages::COPY_DST) {
-            Ground::Sheet
-        } else {
-            Ground::Draw
-        }
-    }
-
-    /// The paper sheet at the output size in `format`, drawn into `encoder` when new.
-    fn paper_sheet(
-        &mut self,
-        encoder: &mut wgpu::CommandEncoder,
-        format: wgpu::TextureFormat,
-    ) -> wgpu::Texture {
-        let (width, height) = (self.options.width, self.options.height);
-        if let Some(sheet) = self
-            .sheet
-            .as_ref()
-            .filter(|s| (s.width(), s.height(), s.format()) == (width, height, format))
-        {
-            return sheet.clone();
-        }
-        let sheet = target_texture(
-            self.context.device(),
-            "paper sheet",
-            (width, height),
-            format,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        );
-        {
-            let view = sheet.create_view(&Default::default());
-            let mut pass = begin_pass(
-                encoder,
-                "paper sheet",
-                Some((&view, wgpu::LoadOp::Clear(wgpu::Color::BLACK))),
-                None,
-            );
-            self.paper.draw(
-                self.context.device(),
-                &mut pass,
-                format,
-                paper::ALONE,
-                &self.bindings.frame,
-            );
-        }
-        self.sheet = Some(sheet.clone());
-        sheet
-    }
-
     /// Uploads what the frame needs: new meshes and user images, frame and object uniforms.
     fn upload_scene(&mut self, scene: &Scene, camera: &Camera) -> Result<()> {
         let device = self.context.device();
@@ -436,29 +306,23 @@ impl Renderer {
     /// The whole print into `target`: important edges, uploads, the reference pass, then the
     /// colour pass, recorded while the reference is drawn and submitted before its ids are
     /// read back, so that the driver draws the colour blocks while the CPU reads the ids and
-    /// analyses them; the strokes last. Copies the result for readback when `readback` is set
-    /// (the offscreen target only).
-    #[allow(clippy::too_many_arguments)]
+    /// analyses them; the strokes last.
     fn draw_print(
         &mut self,
         scene: &Scene,
         camera: &Camera,
-        target: &wgpu::TextureView,
-        format: wgpu::TextureFormat,
-        debug: DebugView,
-        readback: bool,
+        target: DrawTarget<'_>,
         timings: &mut Timings,
     ) -> Result<(IdImage, lines::LineArt)> {
         let start = Instant::now();
         let edges = lines::scene_important_edges(scene, camera)?;
         timings.important_edges = ms_since(start);
         self.upload_scene(scene, camera)?;
-        self.ensure_output();
         let start = Instant::now();
         let reference = self.submit_reference(scene, &edges);
         timings.reference = ms_since(start);
         let start = Instant::now();
-        let colour = self.encode_colour(scene, target, format, debug)?;
+        let colour = self.encode_colour(scene, target)?;
         timings.colour = ms_since(start);
         let start = Instant::now();
         // Only the reference: the CPU driver would wait for it before drawing the colour
@@ -472,7 +336,7 @@ impl Renderer {
         let output = self.output_grid();
         let memory = self.coherent.then_some(&mut self.chains);
         let art = lines::analyse(scene, camera, &edges, &ids, output, memory, timings)?;
-        self.draw_strokes(scene, &art.strips, target, format, debug, readback, timings)?;
+        self.draw_strokes(scene, &art.strips, target, timings)?;
         Ok((ids, art))
     }
 
@@ -481,33 +345,38 @@ impl Renderer {
     fn encode_colour(
         &mut self,
         scene: &Scene,
-        target: &wgpu::TextureView,
-        format: wgpu::TextureFormat,
-        debug: DebugView,
+        target: DrawTarget<'_>,
     ) -> Result<wgpu::CommandBuffer> {
         let context = Arc::clone(&self.context);
         let device = context.device();
-        let output_depth = match &self.output {
-            Some(o) => o.depth_view.clone(),
-            None => return Err(Error::Device("no output targets".into())),
-        };
+        let DrawTarget {
+            view,
+            format,
+            debug,
+            ..
+        } = target;
+        let output_depth = OutputTargets::ensure(&mut self.output, device, &self.options)
+            .depth_view
+            .clone();
         let reference_depth = self
             .reference
             .depth_view()
             .filter(|_| depth_is_reusable(&self.options))
             .cloned();
         let (depth_view, depth_load) = match &reference_depth {
-            Some(view) => (view, wgpu::LoadOp::Load),
+            Some(depth) => (depth, wgpu::LoadOp::Load),
             None => (&output_depth, wgpu::LoadOp::Clear(1.0)),
         };
 
         let mut encoder = device.create_command_encoder(&Default::default());
-        let ground = self.ground(format, target, debug);
+        let ground = ground(&self.options, format, view, debug);
         if ground == Ground::Sheet {
-            let sheet = self.paper_sheet(&mut encoder, format);
+            let size = (self.options.width, self.options.height);
+            let paper = (&mut self.paper, &self.bindings.frame);
+            let sheet = self.sheet.get(device, &mut encoder, format, size, paper);
             encoder.copy_texture_to_texture(
                 sheet.as_image_copy(),
-                target.texture().as_image_copy(),
+                view.texture().as_image_copy(),
                 sheet.size(),
             );
         }
@@ -522,12 +391,7 @@ impl Renderer {
                 Ground::Sheet => wgpu::LoadOp::Load,
                 Ground::Draw => wgpu::LoadOp::Clear(wgpu::Color::BLACK),
             };
-            let mut pass = begin_pass(
-                &mut encoder,
-                "paper and colour",
-                Some((target, load)),
-                depth,
-            );
+            let mut pass = begin_pass(&mut encoder, "paper and colour", Some((view, load)), depth);
             if ground == Ground::Draw {
                 let variant = match debug {
                     DebugView::Print => paper::WITH_DEPTH,
@@ -537,15 +401,15 @@ impl Renderer {
                     .draw(device, &mut pass, format, variant, &self.bindings.frame);
             }
             match debug {
-                DebugView::Print => self.colour.draw(
-                    device,
-                    &mut pass,
-                    format,
-                    scene,
-                    &self.order,
-                    &self.meshes,
-                    &self.bindings,
-                ),
+                DebugView::Print => {
+                    let draw = SceneDraw {
+                        scene,
+                        order: &self.order,
+                        meshes: &self.meshes,
+                        bindings: &self.bindings,
+                    };
+                    self.colour.draw(device, &mut pass, format, &draw);
+                }
                 DebugView::PolylinesOnly => {}
                 DebugView::ReferenceIds => {
                     let ids = self
@@ -568,40 +432,33 @@ impl Renderer {
     }
 
     /// Draws the strokes over `target` and waits for them and the colour pass before them;
-    /// copies the result for readback when `readback` is set.
-    #[allow(clippy::too_many_arguments)]
+    /// copies the result for readback when the target asks for it.
     fn draw_strokes(
         &mut self,
         scene: &Scene,
         strips: &Strips,
-        target: &wgpu::TextureView,
-        format: wgpu::TextureFormat,
-        debug: DebugView,
-        readback: bool,
+        target: DrawTarget<'_>,
         timings: &mut Timings,
     ) -> Result<()> {
         let context = Arc::clone(&self.context);
         let device = context.device();
-        let output_colour = match &self.output {
-            Some(o) => o.colour.clone(),
-            None => return Err(Error::Device("no output targets".into())),
-        };
         let start = Instant::now();
         self.strokes.prepare(&context, scene, strips);
         let mut encoder = device.create_command_encoder(&Default::default());
-        if debug != DebugView::ReferenceIds {
+        if target.debug != DebugView::ReferenceIds {
             let mut pass = begin_pass(
                 &mut encoder,
                 "strokes",
-                Some((target, wgpu::LoadOp::Load)),
+                Some((target.view, wgpu::LoadOp::Load)),
                 None,
             );
             self.strokes
-                .draw(device, &mut pass, format, scene, &self.bindings);
+                .draw(device, &mut pass, target.format, scene, &self.bindings);
         }
-        if readback {
+        if target.readback {
+            let output = OutputTargets::ensure(&mut self.output, device, &self.options);
             self.output_readback
-                .copy(device, &mut encoder, &output_colour, 4);
+                .copy(device, &mut encoder, &output.colour, 4);
         }
         context.queue().submit([encoder.finish()]);
         context.wait()?;
@@ -620,20 +477,15 @@ impl Renderer {
         context.capture(|| {
             let total = Instant::now();
             let mut timings = Timings::default();
-            self.ensure_output();
-            let target = match &self.output {
-                Some(o) => o.colour_view.clone(),
-                None => return Err(Error::Device("no output targets".into())),
+            let output = OutputTargets::ensure(&mut self.output, context.device(), &self.options);
+            let view = output.colour_view.clone();
+            let target = DrawTarget {
+                view: &view,
+                format: OUTPUT_FORMAT,
+                debug: DebugView::Print,
+                readback: true,
             };
-            let (ids, art) = self.draw_print(
-                scene,
-                camera,
-                &target,
-                OUTPUT_FORMAT,
-                DebugView::Print,
-                true,
-                &mut timings,
-            )?;
+            let (ids, art) = self.draw_print(scene, camera, target, &mut timings)?;
             let start = Instant::now();
             let image = self.output_readback.read_bytes(&self.context)?;
             timings.final_readback = ms_since(start);
@@ -670,11 +522,8 @@ impl Renderer {
             scene.validate()?;
             camera.validate()?;
             self.upload_scene(scene, camera)?;
-            self.ensure_output();
             let device = context.device();
-            let Some(output) = &self.output else {
-                return Err(Error::Device("no output targets".into()));
-            };
+            let output = OutputTargets::ensure(&mut self.output, device, &self.options);
             let [r, g, b] = self.options.background.map(f64::from);
             let mut encoder = device.create_command_encoder(&Default::default());
             {
@@ -691,15 +540,13 @@ impl Renderer {
                         wgpu::StoreOp::Discard,
                     )),
                 );
-                self.plain.draw(
-                    device,
-                    &mut pass,
-                    OUTPUT_FORMAT,
+                let draw = SceneDraw {
                     scene,
-                    &self.order,
-                    &self.meshes,
-                    &self.bindings,
-                );
+                    order: &self.order,
+                    meshes: &self.meshes,
+                    bindings: &self.bindings,
+                };
+                self.plain.draw(device, &mut pass, OUTPUT_FORMAT, &draw);
             }
             self.output_readback
                 .copy(device, &mut encoder, &output.colour, 4);
@@ -733,8 +580,13 @@ impl Renderer {
         context.capture(|| {
             let total = Instant::now();
             let mut timings = Timings::default();
-            let (_, art) =
-                self.draw_print(scene, camera, target, format, debug, false, &mut timings)?;
+            let target = DrawTarget {
+                view: target,
+                format,
+                debug,
+                readback: false,
+            };
+            let (_, art) = self.draw_print(scene, camera, target, &mut timings)?;
             timings.total = ms_since(total);
             Ok((art.polylines, timings))
         })

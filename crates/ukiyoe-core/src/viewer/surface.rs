@@ -11,7 +11,7 @@ use winit::window::Window;
 
 use crate::camera::Camera;
 use crate::error::{Error, Result};
-use crate::frame::RenderOptions;
+use crate::frame::{ms_since, RenderOptions};
 use crate::render::context::{new_instance, open_device};
 use crate::render::readback::Readback;
 use crate::render::{DebugView, RenderContext, Renderer};
@@ -48,10 +48,6 @@ impl std::fmt::Debug for Presenter {
             .field("present_mode", &self.config.present_mode)
             .finish_non_exhaustive()
     }
-}
-
-fn ms_since(start: Instant) -> f64 {
-    start.elapsed().as_secs_f64() * 1000.0
 }
 
 /// Fifo waits for the display; without vsync, Immediate (else Mailbox) does not. Fifo is

@@ -121,18 +121,29 @@ fn strongest_light(lights: &[Light], centre: Vec3) -> Option<&Light> {
     })
 }
 
-#[allow(clippy::too_many_arguments)]
+/// The numbers of a [`Fill::Bokashi1`] that place its gradation (paper eq. 8, 9).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct GradationParams {
+    pub strength_mod: f32,
+    pub offset: f32,
+    pub rate: f32,
+    pub view_mod: f32,
+}
+
 pub(crate) fn gradation(
     object: &Object,
     lights: &[Light],
     camera: &Camera,
     grid: PixelGrid,
     sphere: ScreenSphere,
-    strength_mod: f32,
-    offset: f32,
-    rate: f32,
-    view_mod: f32,
+    params: GradationParams,
 ) -> Gradation {
+    let GradationParams {
+        strength_mod,
+        offset,
+        rate,
+        view_mod,
+    } = params;
     let width_px = (rate * sphere.radius_px).max(1e-3);
     let (centre, radius) = (object.world_centre(), object.world_radius());
     let Some(light) = strongest_light(lights, centre) else {
@@ -219,17 +230,13 @@ pub(crate) fn object_uniforms(
             rate,
             view_mod,
         } => {
-            let g = gradation(
-                object,
-                lights,
-                camera,
-                output,
-                sphere,
+            let params = GradationParams {
                 strength_mod,
                 offset,
                 rate,
                 view_mod,
-            );
+            };
+            let g = gradation(object, lights, camera, output, sphere, params);
             u.shade = rgba(shade);
             u.gradation_point_px = g.point_px.to_array();
             u.light_dir_px = g.towards_light_px.to_array();
@@ -243,6 +250,15 @@ pub(crate) fn object_uniforms(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn params(strength_mod: f32, offset: f32, rate: f32, view_mod: f32) -> GradationParams {
+        GradationParams {
+            strength_mod,
+            offset,
+            rate,
+            view_mod,
+        }
+    }
     use crate::camera::Projection;
     use crate::mesh::Mesh;
     use std::sync::Arc;
@@ -314,19 +330,47 @@ mod tests {
             position: Vec3::new(10.0, 0.0, 0.0),
             strength: 100.0,
         }];
-        let g = gradation(&o, &lights, &camera(), GRID, sphere, 0.0, 0.0, 1.0, 0.0);
+        let g = gradation(
+            &o,
+            &lights,
+            &camera(),
+            GRID,
+            sphere,
+            params(0.0, 0.0, 1.0, 0.0),
+        );
         assert!((g.towards_light_px - Vec2::X).length() < 1e-3, "{:?}", g);
         assert!((g.point_px - sphere.centre_px).length() < 1e-3);
         // A positive offset moves the gradation point away from the light (more is lit).
-        let lit = gradation(&o, &lights, &camera(), GRID, sphere, 0.0, 0.5, 1.0, 0.0);
+        let lit = gradation(
+            &o,
+            &lights,
+            &camera(),
+            GRID,
+            sphere,
+            params(0.0, 0.5, 1.0, 0.0),
+        );
         assert!(lit.point_px.x < sphere.centre_px.x - 1.0);
         // A viewer behind the object from the light (v̂·l̂ > 0) sees more of it lit too.
         let behind = [Light {
             position: Vec3::new(5.0, 0.0, 20.0),
             strength: 100.0,
         }];
-        let plain = gradation(&o, &behind, &camera(), GRID, sphere, 0.0, 0.0, 1.0, 0.0);
-        let viewed = gradation(&o, &behind, &camera(), GRID, sphere, 0.0, 0.0, 1.0, 1.0);
+        let plain = gradation(
+            &o,
+            &behind,
+            &camera(),
+            GRID,
+            sphere,
+            params(0.0, 0.0, 1.0, 0.0),
+        );
+        let viewed = gradation(
+            &o,
+            &behind,
+            &camera(),
+            GRID,
+            sphere,
+            params(0.0, 0.0, 1.0, 1.0),
+        );
         assert!(
             viewed.point_px.x < plain.point_px.x - 1.0,
             "{viewed:?} vs {plain:?}"
