@@ -226,6 +226,17 @@ pub struct PixelGrid {
 }
 
 impl PixelGrid {
+    /// The grid of an output image: both sides at least 1 pixel, else an error naming the
+    /// output width or height.
+    pub fn output(width: u32, height: u32) -> Result<Self> {
+        for (name, side) in [("output width", width), ("output height", height)] {
+            if side == 0 {
+                return Err(Error::param(name, side, "at least 1 pixel"));
+            }
+        }
+        Ok(Self { width, height })
+    }
+
     /// Width / height.
     pub fn aspect(&self) -> f32 {
         self.width as f32 / self.height as f32

@@ -244,6 +244,33 @@ fn keep_drawn(polylines: &mut Vec<Polyline>, strips: &mut Strips) {
     });
 }
 
+/// Important edges, scan and trace, one after another: what every later stage starts from
+/// (`ukiyoe.stages.trace` and `link` run the paper's stages one by one through these).
+pub fn traced_stages(
+    scene: &Scene,
+    camera: &Camera,
+    ids: &IdImage,
+) -> Result<(Vec<ObjectEdges>, VisibleEdges, TracedEdges)> {
+    let edges = scene_important_edges(scene, camera)?;
+    let visible = scan(ids, max_edge_id(scene));
+    let traced = trace_visible(scene, camera, &edges, ids, &visible);
+    Ok((edges, visible, traced))
+}
+
+/// [`traced_stages`] then the stateless link: polylines in the id image's pixels.
+pub fn linked_stages(scene: &Scene, camera: &Camera, ids: &IdImage) -> Result<Vec<Polyline>> {
+    let (edges, visible, traced) = traced_stages(scene, camera, ids)?;
+    Ok(link_traced(
+        scene,
+        camera,
+        &edges,
+        &traced,
+        &visible,
+        ids.grid(),
+        None,
+    ))
+}
+
 /// The whole analysis of a reference image `ids` rendered from `scene` and `camera` with the
 /// ids of `edges` (from [`scene_important_edges`]), for an output image of `output` pixels.
 ///
@@ -263,14 +290,7 @@ pub fn analyse(
 ) -> Result<LineArt> {
     scene.validate()?;
     camera.validate()?;
-    for (name, side) in [
-        ("output width", output.width),
-        ("output height", output.height),
-    ] {
-        if side == 0 {
-            return Err(Error::param(name, side, "at least 1 pixel"));
-        }
-    }
+    PixelGrid::output(output.width, output.height)?;
     if edges.len() != scene.objects.len() {
         return Err(Error::param(
             "edges",

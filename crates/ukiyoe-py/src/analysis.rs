@@ -1,17 +1,14 @@
 //! The CPU stages of the line analysis, each callable on its own on an id image (from
 //! `Renderer.reference_image` or a frame rendered with `keep_ids`). Every stage re-derives
-//! its inputs from the earlier stages with the same core functions the renderer uses.
+//! its inputs from the earlier stages with the same core functions the renderer uses
+//! (`lines::traced_stages`, `lines::linked_stages`); this file only converts.
 
 use numpy::{PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray2};
 use pyo3::prelude::*;
 use ukiyoe_core::camera::{Camera, PixelGrid};
 use ukiyoe_core::frame::Timings;
-use ukiyoe_core::lines::{self, ObjectEdges};
-use ukiyoe_core::link::Polyline;
-use ukiyoe_core::scan::{IdImage, VisibleEdges};
+use ukiyoe_core::lines;
 use ukiyoe_core::scene::Scene;
-use ukiyoe_core::trace::TracedEdges;
-use ukiyoe_core::Result;
 
 use crate::arrays::{id_image_from, rows_array};
 use crate::convert::{polylines_out, timings_out, CameraDesc, PolylineOut, SceneDesc, TimingsOut};
@@ -38,27 +35,6 @@ fn core_inputs(scene: SceneDesc<'_>, camera: CameraDesc) -> PyResult<(Scene, Cam
     let scene = scene.into_core();
     let camera = guard(|| camera.to_core())?;
     Ok((scene, camera))
-}
-
-/// Important edges, scan and trace: what every later stage starts from.
-fn traced(
-    scene: &Scene,
-    camera: &Camera,
-    ids: &IdImage,
-) -> Result<(Vec<ObjectEdges>, VisibleEdges, TracedEdges)> {
-    let edges = lines::scene_important_edges(scene, camera)?;
-    let visible = ukiyoe_core::scan::scan(ids, lines::max_edge_id(scene));
-    let traced = lines::trace_visible(scene, camera, &edges, ids, &visible);
-    Ok((edges, visible, traced))
-}
-
-fn output_grid(width: u32, height: u32) -> Result<PixelGrid> {
-    for (name, side) in [("width", width), ("height", height)] {
-        if side == 0 {
-            return Err(ukiyoe_core::Error::param(name, side, "at least 1 pixel"));
-        }
-    }
-    Ok(PixelGrid { width, height })
 }
 
 /// Important edges of every object for a camera (paper Algorithm 1).
@@ -112,7 +88,7 @@ pub fn trace<'py>(
 ) -> PyResult<Vec<TracedOut<'py>>> {
     let (scene, camera) = core_inputs(scene, camera)?;
     let image = id_image_from(ids)?;
-    let (_, _, traced) = py.detach(|| guard(|| traced(&scene, &camera, &image)))?;
+    let (_, _, traced) = py.detach(|| guard(|| lines::traced_stages(&scene, &camera, &image)))?;
     traced
         .iter()
         .map(|t| {
@@ -128,15 +104,6 @@ pub fn trace<'py>(
         .collect()
 }
 
-/// The stateless linking of the traced edges (reference pixels).
-fn linked(scene: &Scene, camera: &Camera, image: &IdImage) -> Result<Vec<Polyline>> {
-    let (edges, visible, traced) = traced(scene, camera, image)?;
-    let grid = image.grid();
-    Ok(lines::link_traced(
-        scene, camera, &edges, &traced, &visible, grid, None,
-    ))
-}
-
 /// Traced segments linked into polylines, in reference pixels.
 #[pyfunction]
 pub fn link<'py>(
@@ -147,7 +114,7 @@ pub fn link<'py>(
 ) -> PyResult<Vec<PolylineOut<'py>>> {
     let (scene, camera) = core_inputs(scene, camera)?;
     let image = id_image_from(ids)?;
-    let polylines = py.detach(|| guard(|| linked(&scene, &camera, &image)))?;
+    let polylines = py.detach(|| guard(|| lines::linked_stages(&scene, &camera, &image)))?;
     polylines_out(py, &polylines)
 }
 
@@ -165,8 +132,8 @@ pub fn strips<'py>(
     let image = id_image_from(ids)?;
     let strips = py.detach(|| {
         guard(|| {
-            let output = output_grid(width, height)?;
-            let polylines = linked(&scene, &camera, &image)?;
+            let output = PixelGrid::output(width, height)?;
+            let polylines = lines::linked_stages(&scene, &camera, &image)?;
             Ok(lines::line_strips(&scene, &polylines, image.grid(), output))
         })
     })?;
@@ -191,7 +158,7 @@ pub fn analyse<'py>(
     let image = id_image_from(ids)?;
     let (art, timings) = py.detach(|| {
         guard(|| {
-            let output = output_grid(width, height)?;
+            let output = PixelGrid::output(width, height)?;
             let edges = lines::scene_important_edges(&scene, &camera)?;
             let mut timings = Timings::default();
             let art = lines::analyse(&scene, &camera, &edges, &image, output, None, &mut timings)?;
