@@ -72,16 +72,8 @@ class Camera:
     ) -> Camera:
         """A perspective camera; ``near`` and ``far`` default to 1/1000 and 1000 times the
         eye-to-target distance."""
-        distance = _distance(eye, target)
-        return cls(
-            eye=eye,
-            target=target,
-            up=up,
-            projection=Projection.PERSPECTIVE,
-            size=_number("fov_y_deg", fov_y_deg),
-            near=distance * 1e-3 if near is None else near,
-            far=distance * 1e3 if far is None else far,
-        )
+        size = _number("fov_y_deg", fov_y_deg)
+        return cls._aimed(eye, target, up, Projection.PERSPECTIVE, size, near, far)
 
     @classmethod
     def orthographic(
@@ -95,16 +87,26 @@ class Camera:
         far: float | None = None,
     ) -> Camera:
         """An orthographic camera showing ``height`` world units vertically."""
+        size = _number("height", height)
+        return cls._aimed(eye, target, up, Projection.ORTHOGRAPHIC, size, near, far)
+
+    @classmethod
+    def _aimed(
+        cls,
+        eye: Any,
+        target: Any,
+        up: Any,
+        projection: Projection,
+        size: float,
+        near: float | None,
+        far: float | None,
+    ) -> Camera:
+        """A camera at ``eye`` looking at ``target``; ``near`` and ``far`` default to 1/1000
+        and 1000 times the eye-to-target distance."""
         distance = _distance(eye, target)
-        return cls(
-            eye=eye,
-            target=target,
-            up=up,
-            projection=Projection.ORTHOGRAPHIC,
-            size=_number("height", height),
-            near=distance * 1e-3 if near is None else near,
-            far=distance * 1e3 if far is None else far,
-        )
+        near = distance * 1e-3 if near is None else near
+        far = distance * 1e3 if far is None else far
+        return cls(eye, target, up, projection, size, near, far)
 
     @classmethod
     def fit(

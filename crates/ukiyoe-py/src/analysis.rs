@@ -8,6 +8,7 @@ use pyo3::prelude::*;
 use ukiyoe_core::camera::{Camera, PixelGrid};
 use ukiyoe_core::frame::Timings;
 use ukiyoe_core::lines;
+use ukiyoe_core::scan::IdImage;
 use ukiyoe_core::scene::Scene;
 
 use crate::arrays::{id_image_from, rows_array};
@@ -35,6 +36,16 @@ fn core_inputs(scene: SceneDesc<'_>, camera: CameraDesc) -> PyResult<(Scene, Cam
     let scene = scene.into_core();
     let camera = guard(|| camera.to_core())?;
     Ok((scene, camera))
+}
+
+/// [`core_inputs`] and the id image the stages start from.
+fn stage_inputs(
+    scene: SceneDesc<'_>,
+    camera: CameraDesc,
+    ids: PyReadonlyArray2<'_, u32>,
+) -> PyResult<(Scene, Camera, IdImage)> {
+    let (scene, camera) = core_inputs(scene, camera)?;
+    Ok((scene, camera, id_image_from(ids)?))
 }
 
 /// Important edges of every object for a camera (paper Algorithm 1).
@@ -86,8 +97,7 @@ pub fn trace<'py>(
     camera: CameraDesc,
     ids: PyReadonlyArray2<'py, u32>,
 ) -> PyResult<Vec<TracedOut<'py>>> {
-    let (scene, camera) = core_inputs(scene, camera)?;
-    let image = id_image_from(ids)?;
+    let (scene, camera, image) = stage_inputs(scene, camera, ids)?;
     let (_, _, traced) = py.detach(|| guard(|| lines::traced_stages(&scene, &camera, &image)))?;
     traced
         .iter()
@@ -112,8 +122,7 @@ pub fn link<'py>(
     camera: CameraDesc,
     ids: PyReadonlyArray2<'py, u32>,
 ) -> PyResult<Vec<PolylineOut<'py>>> {
-    let (scene, camera) = core_inputs(scene, camera)?;
-    let image = id_image_from(ids)?;
+    let (scene, camera, image) = stage_inputs(scene, camera, ids)?;
     let polylines = py.detach(|| guard(|| lines::linked_stages(&scene, &camera, &image)))?;
     polylines_out(py, &polylines)
 }
@@ -128,8 +137,7 @@ pub fn strips<'py>(
     width: u32,
     height: u32,
 ) -> PyResult<StripsOut<'py>> {
-    let (scene, camera) = core_inputs(scene, camera)?;
-    let image = id_image_from(ids)?;
+    let (scene, camera, image) = stage_inputs(scene, camera, ids)?;
     let strips = py.detach(|| {
         guard(|| {
             let output = PixelGrid::output(width, height)?;
@@ -154,8 +162,7 @@ pub fn analyse<'py>(
     width: u32,
     height: u32,
 ) -> PyResult<(Vec<PolylineOut<'py>>, TimingsOut)> {
-    let (scene, camera) = core_inputs(scene, camera)?;
-    let image = id_image_from(ids)?;
+    let (scene, camera, image) = stage_inputs(scene, camera, ids)?;
     let (art, timings) = py.detach(|| {
         guard(|| {
             let output = PixelGrid::output(width, height)?;

@@ -100,15 +100,20 @@ pub fn encode_rgba(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>> {
     Ok(out)
 }
 
-/// Writes an RGBA8 image to `path` as PNG.
+/// Writes an RGBA8 image to `path` as PNG, atomically: to a temporary file beside it, then
+/// renamed into place, so a reader never sees half a screenshot and a failure leaves none.
 pub fn save_rgba(path: &Path, width: u32, height: u32, rgba: &[u8]) -> Result<()> {
     let bytes = encode_rgba(width, height, rgba)?;
+    let name = path.file_name().unwrap_or_default().to_string_lossy();
+    let partial = path.with_file_name(format!(".{name}.{}.partial", std::process::id()));
     let write = || -> std::io::Result<()> {
-        let mut file = std::fs::File::create(path)?;
+        let mut file = std::fs::File::create(&partial)?;
         file.write_all(&bytes)?;
-        file.flush()
+        file.sync_all()?;
+        std::fs::rename(&partial, path)
     };
     write().map_err(|e| {
+        let _ = std::fs::remove_file(&partial);
         Error::param(
             "screenshot path",
             path.display(),
@@ -146,5 +151,28 @@ mod tests {
         assert!(encode_rgba(0, 2, &[]).is_err());
         let dir = std::env::temp_dir().join("ukiyoe-no-such-dir-for-png-test");
         assert!(save_rgba(&dir.join("x").join("y.png"), 1, 1, &[0; 4]).is_err());
+    }
+
+    #[test]
+    fn a_screenshot_lands_whole_or_not_at_all() {
+        let dir = std::env::temp_dir().join(format!("ukiyoe-png-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("shot.png");
+        save_rgba(&path, 2, 1, &[255; 8]).unwrap();
+        assert_eq!(
+            std::fs::read(&path).unwrap(),
+            encode_rgba(2, 1, &[255; 8]).unwrap()
+        );
+        let names = |d: &Path| -> Vec<String> {
+            std::fs::read_dir(d)
+                .unwrap()
+                .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                .collect()
+        };
+        assert_eq!(names(&dir), ["shot.png"]);
+        let missing = dir.join("no such folder").join("shot.png");
+        assert!(save_rgba(&missing, 2, 1, &[255; 8]).is_err());
+        assert_eq!(names(&dir), ["shot.png"]);
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
