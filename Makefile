@@ -7,7 +7,7 @@ CARGO_FLAGS := --release
 
 SYSTEM_PACKAGES := mesa-vulkan-drivers libvulkan1 vulkan-tools xvfb xauth libx11-6 libxcursor1 libxrandr2 libxi6 libxtst6 libxkbcommon-x11-0
 
-.PHONY: demo test system venv build check-rust test-rust test-python bench clean-venv
+.PHONY: demo test system venv build check-rust test-rust test-python bench wheel wheel-check docs release-check clean-venv
 
 demo: build
 	$(VENV)/bin/ukiyoe demo -o ukiyoe-demo.png
@@ -42,8 +42,8 @@ test-rust:
 	cargo test $(CARGO_FLAGS) --workspace
 
 test-python:
-	$(VENV)/bin/ruff check python tests examples
-	$(VENV)/bin/ruff format --check python tests examples
+	$(VENV)/bin/ruff check python tests examples docs
+	$(VENV)/bin/ruff format --check python tests examples docs/*.py docs/snippets/*.py
 	$(VENV)/bin/python -m mypy.stubtest ukiyoe._ukiyoe --allowlist tests/stubtest-allowlist.txt
 	$(VENV)/bin/python -m pytest -q
 
@@ -54,6 +54,28 @@ bench: build
 	$(VENV)/bin/ukiyoe bench
 	$(VENV)/bin/ukiyoe bench --coherence
 	$(VENV)/bin/ukiyoe bench --tessellation
+
+# Release artefacts in dist/: an abi3 wheel for CPython >= 3.9 tagged manylinux2014
+# (manylinux_2_17: glibc 2.17 and later), linked with zig so that it needs no newer glibc
+# than that, and the sdist. auditwheel and twine check both.
+wheel: venv
+	$(VENV)/bin/pip install -q "ziglang>=0.13" "auditwheel>=6" "twine>=5"
+	rm -rf dist
+	PATH="$(abspath $(VENV))/bin:$$PATH" maturin build --release --zig --compatibility manylinux2014 --out dist
+	$(VENV)/bin/maturin sdist --out dist
+	$(VENV)/bin/auditwheel show dist/*.whl
+	$(VENV)/bin/twine check --strict dist/*
+
+# The wheel in a fresh environment runs the README's example and `ukiyoe demo`; the sdist
+# builds a working wheel from scratch. Fails when any step does.
+wheel-check: system wheel
+	bash .ci/wheel-check dist
+
+docs: build
+	$(VENV)/bin/pip install -q -r requirements-docs.txt
+	NO_MKDOCS_2_WARNING=1 XDG_RUNTIME_DIR=$${XDG_RUNTIME_DIR:-/tmp} $(VENV)/bin/mkdocs build --strict -d site
+
+release-check: wheel-check docs
 
 clean-venv:
 	rm -rf $(VENV)
