@@ -4,6 +4,7 @@ process where a test watches what happens inside (what is rendered, what is writ
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -113,8 +114,24 @@ def test_render_with_svg(gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Path) ->
     with Image.open(png) as image:
         assert image.size == (320, 180)
     root = ET.parse(svg).getroot()
-    paths = root.findall("{http://www.w3.org/2000/svg}path")
+    paths = root.findall(".//{http://www.w3.org/2000/svg}path")
     assert paths and all(p.get("d", "").startswith("M") for p in paths)
+
+
+def test_render_svg_for_plotters_reports_the_pen_travel(
+    gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Path
+) -> None:
+    png, svg = tmp_path / "cube.png", tmp_path / "cube.svg"
+    result = _run(
+        "render", str(cube_obj), "-o", str(png), "--svg", str(svg), "--size", "160x120",
+        "--svg-merge", "--svg-order",
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    travel = re.search(r"pen-up travel (\d+) px in stroke order, (\d+) px", result.stdout)
+    assert travel is not None, result.stdout
+    assert int(travel.group(2)) <= int(travel.group(1))
+    layers = ET.parse(svg).getroot().findall("{http://www.w3.org/2000/svg}g")
+    assert [g.get("id") for g in layers] == ["object-0"]
 
 
 def test_render_styles_differ(gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Path) -> None:

@@ -69,7 +69,7 @@ def test_svg_has_one_path_per_stroke_with_width_and_ink(tmp_path: Path) -> None:
     assert (tmp_path / "f.svg").read_text() == text
     root = ET.fromstring(text)
     assert root.get("width") == "30" and root.get("height") == "20"
-    paths = root.findall(f"{SVG}path")
+    paths = root.findall(f".//{SVG}path")
     assert len(paths) == 2
     assert paths[0].get("stroke-width") == "3" and paths[1].get("stroke-width") == "1.5"
     assert paths[0].get("stroke") == "rgb(26,51,76)" and paths[0].get("fill") == "none"
@@ -82,7 +82,7 @@ def test_svg_draws_no_segment_twice() -> None:
     strokes = (_stroke([[0, 0], [5, 0], [5, 5]]), _stroke([[5, 5], [5, 0], [9, 0], [9, 9]]))
     root = ET.fromstring(_frame(strokes).to_svg())
     seen = set()
-    for path in root.findall(f"{SVG}path"):
+    for path in root.findall(f".//{SVG}path"):
         for a, b in _segments(path.get("d", "")):
             key = (min(a, b), max(a, b))
             assert key not in seen
@@ -92,7 +92,7 @@ def test_svg_draws_no_segment_twice() -> None:
 
 def test_svg_skips_strokes_with_nothing_to_draw() -> None:
     root = ET.fromstring(_frame((_stroke([[3, 3], [3, 3]]),)).to_svg())
-    assert root.findall(f"{SVG}path") == []
+    assert root.findall(f".//{SVG}path") == []
 
 
 def test_svg_with_image_embeds_the_png() -> None:
@@ -110,3 +110,51 @@ def test_stroke_equality_and_length() -> None:
     assert a == b and hash(a) == hash(b)
     assert a != _stroke([[0, 0], [3, 5]])
     assert a.length_px == pytest.approx(5.0)
+
+
+def _objects_stroke(object_index: int, points: list[list[float]], stroke_id: int) -> ue.Stroke:
+    return ue.Stroke(
+        object=object_index,
+        points=np.asarray(points, dtype=np.float32),
+        edges=np.arange(len(points) - 1, dtype=np.uint32),
+        width_px=2.0,
+        ink=(0.1, 0.1, 0.1),
+        id=stroke_id,
+    )
+
+
+def test_svg_puts_each_object_on_its_own_inkscape_layer() -> None:
+    strokes = (
+        _objects_stroke(0, [[0, 0], [4, 0]], 1),
+        _objects_stroke(1, [[9, 9], [9, 4]], 2),
+        _objects_stroke(0, [[0, 5], [4, 5]], 3),
+    )
+    root = ET.fromstring(_frame(strokes).to_svg())
+    layers = root.findall(f"{SVG}g")
+    mode = "{http://www.inkscape.org/namespaces/inkscape}groupmode"
+    assert [g.get("id") for g in layers] == ["object-0", "object-1"]
+    assert all(g.get(mode) == "layer" for g in layers)
+    assert [p.get("id") for p in layers[0].findall(f"{SVG}path")] == ["stroke-1", "stroke-3"]
+
+
+def test_merging_joins_strokes_that_touch_end_to_end_and_ordering_cuts_travel() -> None:
+    from ukiyoe.svg import pen_travel, plot_paths
+
+    # Three pieces of one line, emitted out of order and one of them backwards, and a far
+    # stroke first.
+    strokes = (
+        _objects_stroke(0, [[90, 90], [95, 90]], 4),
+        _objects_stroke(0, [[10, 0], [20, 0]], 1),
+        _objects_stroke(0, [[30, 0], [20, 0]], 2),
+        _objects_stroke(0, [[0, 0], [10, 0]], 3),
+    )
+    merged = plot_paths(strokes, merge=True)[0]
+    assert sorted(len(p.stroke_ids) for p in merged) == [1, 3]
+    line = next(p for p in merged if len(p.stroke_ids) == 3)
+    assert {tuple(line.points[0]), tuple(line.points[-1])} == {(0.0, 0.0), (30.0, 0.0)}
+    emitted = pen_travel(plot_paths(strokes))
+    ordered = pen_travel(plot_paths(strokes, merge=True, order=True))
+    assert ordered < 0.5 * emitted
+    root = ET.fromstring(_frame(strokes).to_svg(merge=True, order=True))
+    first = root.findall(f".//{SVG}path")[0]
+    assert first.get("data-strokes") is not None and first.get("d", "").startswith("M0,0")

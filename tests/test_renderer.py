@@ -159,7 +159,7 @@ def test_objects_without_lines_and_hidden_objects(renderer: ue.Renderer) -> None
 def test_svg_of_a_real_frame(renderer: ue.Renderer, tmp_path: Path) -> None:
     frame = renderer.render_frame(cube_scene(), cube_camera())
     root = ET.fromstring(frame.to_svg(tmp_path / "cube.svg", with_image=True))
-    paths = root.findall("{http://www.w3.org/2000/svg}path")
+    paths = root.findall(".//{http://www.w3.org/2000/svg}path")
     assert 0 < len(paths) <= len(frame.strokes)
 
 

@@ -4,8 +4,8 @@
 
     ukiyoe [--debug] COMMAND ...
     ukiyoe demo [-o ukiyoe-demo.png] [--size 1280x720]
-    ukiyoe render MODEL -o out.png [--size 1280x720] [--svg out.svg] [--azimuth 30]
-                  [--elevation 20] [--style edo|night|ink-only] [--reference-scale 1]
+    ukiyoe render MODEL -o out.png [--size 1280x720] [--svg out.svg] [--svg-merge] [--svg-order]
+                  [--azimuth 30] [--elevation 20] [--style edo|night|ink-only] [--reference-scale 1]
     ukiyoe turntable MODEL -o out.gif|out.mp4 [--frames 120] [--size 640x360] [--fps 30]
     ukiyoe view MODEL [--size 1280x720] [--frames N] [--screenshot shot.png] [--no-vsync]
     ukiyoe bench [MODEL ...] [--size 1280x720] [--frames 30]
@@ -171,6 +171,12 @@ def _parser() -> argparse.ArgumentParser:
     view_options(render, (1280, 720))
     render.add_argument("--azimuth", type=_number(*AZIMUTHS), default=30.0, help="degrees")
     render.add_argument("--svg", type=Path, help="also write the strokes as SVG")
+    render.add_argument(
+        "--svg-merge", action="store_true", help="join strokes that touch end to end"
+    )
+    render.add_argument(
+        "--svg-order", action="store_true", help="order the paths to cut pen-up travel"
+    )
 
     turntable = command("turntable", "render a model turning, to GIF or MP4")
     view_options(turntable, (640, 360))
@@ -494,8 +500,14 @@ def _render(args: argparse.Namespace) -> int:
         frame = renderer.render_frame(scene, camera)
         frame.save(files[0])
         if args.svg is not None:
-            frame.to_svg(files[1])
+            frame.to_svg(files[1], merge=args.svg_merge, order=args.svg_order)
     print(f"wrote {args.output} ({len(frame.strokes)} strokes, {frame.timings['total']:.0f} ms)")
+    if args.svg is not None and (args.svg_merge or args.svg_order):
+        from .svg import pen_travel, plot_paths
+
+        before = pen_travel(plot_paths(frame.strokes))
+        after = pen_travel(plot_paths(frame.strokes, merge=args.svg_merge, order=args.svg_order))
+        print(f"wrote {args.svg}: pen-up travel {before:.0f} px in stroke order, {after:.0f} px")
     return 0
 
 

@@ -143,20 +143,31 @@ class Frame:
         return self.png_bytes()
 
     def to_svg(
-        self, path: str | os.PathLike[str] | None = None, *, with_image: bool = False
+        self,
+        path: str | os.PathLike[str] | None = None,
+        *,
+        with_image: bool = False,
+        merge: bool = False,
+        order: bool = False,
     ) -> str:
         """The strokes as SVG: one ``<path>`` per polyline, with its stroke width and ink and
         ``id="stroke-N"`` from :attr:`Stroke.id`, so a stroke can be followed from frame to
-        frame.
+        frame; each object's paths in their own Inkscape layer (``object-N``).
 
-        No segment is drawn twice (a repeated one starts a new subpath). With
-        ``with_image`` the rendered image is embedded beneath the strokes. Writes the text
-        to ``path`` when given, and returns it.
+        No segment is drawn twice (a repeated one starts a new subpath). For plotters,
+        ``merge`` joins strokes that touch end to end into one path (its ``id`` is the first
+        stroke's, ``data-strokes`` lists them all) and ``order`` orders each layer's paths to
+        cut pen-up travel (see :mod:`ukiyoe.svg`). With ``with_image`` the rendered image is
+        embedded beneath the strokes. Writes the text to ``path`` when given, atomically, and
+        returns it.
         """
+        from .svg import plot_paths
+
         w, h = self.width, self.height
         lines = [
             '<?xml version="1.0" encoding="UTF-8"?>',
             f'<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '
+            f'xmlns:inkscape="{INKSCAPE_NS}" '
             f'width="{w}" height="{h}" viewBox="0 0 {w} {h}">',
         ]
         if with_image:
@@ -168,21 +179,32 @@ class Frame:
                 f'xlink:href="data:image/png;base64,{data}"/>'
             )
         drawn: set[tuple[tuple[float, float], tuple[float, float]]] = set()
-        for stroke in self.strokes:
-            d = _path_data(stroke.points, drawn)
-            if not d:
-                continue
-            r, g, b = (round(c * 255) for c in stroke.ink)
+        for index, paths in plot_paths(self.strokes, merge=merge, order=order).items():
             lines.append(
-                f'<path id="stroke-{stroke.id}" d={quoteattr(d)} fill="none" '
-                f'stroke="rgb({r},{g},{b})" '
-                f'stroke-width="{stroke.width_px:g}" stroke-linecap="round" '
-                f'stroke-linejoin="round"/>'
+                f'<g id="object-{index}" inkscape:groupmode="layer" '
+                f'inkscape:label="object {index}">'
             )
+            for p in paths:
+                d = _path_data(p.points, drawn)
+                if not d:
+                    continue
+                r, g, b = (round(c * 255) for c in p.ink)
+                merged = (
+                    f' data-strokes="{" ".join(str(i) for i in p.stroke_ids)}"'
+                    if len(p.stroke_ids) > 1
+                    else ""
+                )
+                lines.append(
+                    f'<path id="stroke-{p.stroke_ids[0]}"{merged} d={quoteattr(d)} fill="none" '
+                    f'stroke="rgb({r},{g},{b})" '
+                    f'stroke-width="{p.width_px:g}" stroke-linecap="round" '
+                    f'stroke-linejoin="round"/>'
+                )
+            lines.append("</g>")
         lines.append("</svg>")
         text = "\n".join(lines) + "\n"
         if path is not None:
-            Path(path).write_text(text, encoding="utf-8")
+            _write_atomically(Path(path), text)
         return text
 
     def __repr__(self) -> str:
@@ -190,6 +212,20 @@ class Frame:
             f"Frame({self.width}x{self.height}, {len(self.strokes)} strokes, "
             f"{self.timings.get('total', 0.0):.1f} ms)"
         )
+
+
+INKSCAPE_NS = "http://www.inkscape.org/namespaces/inkscape"
+"""The namespace of Inkscape's layer attributes."""
+
+
+def _write_atomically(path: Path, text: str) -> None:
+    """Writes ``text`` to a temporary file beside ``path``, then renames it into place."""
+    partial = path.with_name(f".{path.name}.{os.getpid()}.partial")
+    try:
+        partial.write_text(text, encoding="utf-8")
+        os.replace(partial, path)
+    finally:
+        partial.unlink(missing_ok=True)
 
 
 def _path_data(

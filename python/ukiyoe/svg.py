@@ -1,0 +1,140 @@
+"""Strokes as SVG for editors and pen plotters (:meth:`ukiyoe.Frame.to_svg`).
+
+The strokes of each object go to their own Inkscape layer (a ``<g>`` with
+``inkscape:groupmode="layer"``), so an editor shows them as layers and a plotter can take one
+at a time. Within a layer, :func:`plot_paths` can merge strokes that touch end to end (same
+width and ink) into one path, and order the paths to cut the pen's travel between them:
+nearest neighbour from the sheet's origin, each path entered from whichever end is nearer
+(flipped when that is its last point). :func:`pen_travel` measures that travel, so the two
+orders can be compared.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from .frame import Stroke
+
+__all__ = ["PlotPath", "plot_paths", "pen_travel"]
+
+TOUCH_PX = 0.5
+"""Stroke ends closer than this (pixels) touch, for merging."""
+
+
+@dataclass(frozen=True)
+class PlotPath:
+    """One SVG path: ``points`` ``(k, 2) float32`` in pixels, the ids of the strokes it draws
+    (several when merged), their object, width and ink."""
+
+    points: np.ndarray
+    stroke_ids: tuple[int, ...]
+    object: int
+    width_px: float
+    ink: tuple[float, float, float]
+
+    @property
+    def ends(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.points[0], self.points[-1]
+
+    def reversed(self) -> PlotPath:
+        return PlotPath(self.points[::-1], self.stroke_ids, self.object, self.width_px, self.ink)
+
+
+def _paths(strokes: Iterable[Stroke]) -> list[PlotPath]:
+    return [
+        PlotPath(s.points, (s.id,), s.object, s.width_px, s.ink) for s in strokes if len(s.points)
+    ]
+
+
+def _merged(paths: list[PlotPath]) -> list[PlotPath]:
+    """``paths`` with those that touch end to end (same object, width and ink) joined, each
+    joined chain in the order of its first path."""
+    out: list[PlotPath] = []
+    open_paths = list(paths)
+    while open_paths:
+        chain = open_paths.pop(0)
+        grown = True
+        while grown:
+            grown = False
+            for i, other in enumerate(open_paths):
+                if (other.object, other.width_px, other.ink) != (
+                    chain.object,
+                    chain.width_px,
+                    chain.ink,
+                ):
+                    continue
+                joined = _join(chain, other)
+                if joined is not None:
+                    chain = joined
+                    del open_paths[i]
+                    grown = True
+                    break
+        out.append(chain)
+    return out
+
+
+def _join(a: PlotPath, b: PlotPath) -> PlotPath | None:
+    """``a`` and ``b`` as one path where an end of one touches an end of the other."""
+    for first, second in ((a, b), (a, b.reversed()), (b, a), (b.reversed(), a)):
+        if np.linalg.norm(first.points[-1] - second.points[0]) <= TOUCH_PX:
+            points = np.concatenate([first.points, second.points[1:]])
+            ids = first.stroke_ids + second.stroke_ids
+            return PlotPath(points, ids, a.object, a.width_px, a.ink)
+    return None
+
+
+def _ordered(paths: list[PlotPath]) -> list[PlotPath]:
+    """Nearest neighbour from the origin, each path entered at its nearer end."""
+    left = list(paths)
+    pen = np.zeros(2, dtype=np.float64)
+    out: list[PlotPath] = []
+    while left:
+        best, flip, best_d = 0, False, math.inf
+        for i, p in enumerate(left):
+            start, end = p.ends
+            for candidate, flipped in ((start, False), (end, True)):
+                d = float(np.hypot(*(candidate - pen)))
+                if d < best_d:
+                    best, flip, best_d = i, flipped, d
+        path = left.pop(best)
+        path = path.reversed() if flip else path
+        out.append(path)
+        pen = path.points[-1].astype(np.float64)
+    return out
+
+
+def plot_paths(
+    strokes: Sequence[Stroke], *, merge: bool = False, order: bool = False
+) -> dict[int, list[PlotPath]]:
+    """The strokes as paths, grouped by object (in object order): merged where they touch end
+    to end when ``merge``, ordered to cut pen-up travel when ``order``, else in emission
+    order."""
+    groups: dict[int, list[PlotPath]] = {}
+    for path in _paths(strokes):
+        groups.setdefault(path.object, []).append(path)
+    for key in sorted(groups):
+        paths = groups[key]
+        if merge:
+            paths = _merged(paths)
+        if order:
+            paths = _ordered(paths)
+        groups[key] = paths
+    return dict(sorted(groups.items()))
+
+
+def pen_travel(groups: dict[int, list[PlotPath]]) -> float:
+    """Pen-up travel in pixels to draw ``groups`` layer after layer, starting at the origin."""
+    pen = np.zeros(2, dtype=np.float64)
+    travel = 0.0
+    for paths in groups.values():
+        for path in paths:
+            start, end = path.ends
+            travel += float(np.hypot(*(start - pen)))
+            pen = end.astype(np.float64)
+    return travel
