@@ -134,7 +134,25 @@ def test_svg_puts_each_object_on_its_own_inkscape_layer() -> None:
     mode = "{http://www.inkscape.org/namespaces/inkscape}groupmode"
     assert [g.get("id") for g in layers] == ["object-0", "object-1"]
     assert all(g.get(mode) == "layer" for g in layers)
-    assert [p.get("id") for p in layers[0].findall(f"{SVG}path")] == ["stroke-1", "stroke-3"]
+    assert [p.get("id") for p in layers[0].findall(f".//{SVG}path")] == ["stroke-1", "stroke-3"]
+    # Strokes without kinds go to one "lines" sub-layer.
+    assert [g.get("id") for g in layers[0].findall(f"{SVG}g")] == ["object-0-lines"]
+
+
+def test_a_stroke_is_of_the_kind_most_of_its_edges_are() -> None:
+    def kinded(flags: list[int]) -> ue.Stroke:
+        points = [[float(i), 0.0] for i in range(len(flags) + 1)]
+        stroke = _stroke(points)
+        return ue.Stroke(
+            stroke.object, stroke.points, stroke.edges, 3.0, stroke.ink,
+            edge_kinds=np.array(flags, dtype=np.uint8),
+        )  # fmt: skip
+
+    assert kinded([2, 2, 4]).kind == "crease"
+    assert kinded([2, 4]).kind == "silhouette"  # a tie goes to the silhouette
+    assert kinded([1, 1 | 2, 2, 2]).kind == "crease"
+    assert kinded([1, 1 | 2, 2]).kind == "boundary"  # then the boundary
+    assert _stroke([[0, 0], [1, 0]]).kind is None
 
 
 def test_merging_joins_strokes_that_touch_end_to_end_and_ordering_cuts_travel() -> None:
@@ -148,7 +166,7 @@ def test_merging_joins_strokes_that_touch_end_to_end_and_ordering_cuts_travel() 
         _objects_stroke(0, [[30, 0], [20, 0]], 2),
         _objects_stroke(0, [[0, 0], [10, 0]], 3),
     )
-    merged = plot_paths(strokes, merge=True)[0]
+    merged = plot_paths(strokes, merge=True)[(0, None)]
     assert sorted(len(p.stroke_ids) for p in merged) == [1, 3]
     line = next(p for p in merged if len(p.stroke_ids) == 3)
     assert {tuple(line.points[0]), tuple(line.points[-1])} == {(0.0, 0.0), (30.0, 0.0)}

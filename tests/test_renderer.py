@@ -261,3 +261,19 @@ def test_a_mesh_far_from_the_origin_draws_the_same_picture(
         assert np.abs(far.image.astype(int) - near.image.astype(int)).mean() < 0.5
         for a, b in zip(far.strokes, near.strokes):
             assert np.abs(a.points - b.points).max() < 0.5
+
+
+def test_strokes_carry_their_edges_kinds_and_the_svg_layers_them(gpu: ue.AdapterInfo) -> None:
+    import xml.etree.ElementTree as ET
+
+    scene = cube_scene()
+    frame = ue.Renderer(*SMALL).render_frame(scene, cube_camera())
+    (edges,) = scene.important_edges(cube_camera())
+    flags = dict(zip((edges.ids + edges.id_offset + 1).tolist(), edges.kinds.tolist()))
+    for stroke in frame.strokes:
+        assert stroke.edge_kinds.tolist() == [flags[e] for e in stroke.edges.tolist()]
+        assert stroke.kind in ue.KINDS
+    kinds = {s.kind for s in frame.strokes}
+    root = ET.fromstring(frame.to_svg())
+    layers = [g.get("id") for g in root.iter("{http://www.w3.org/2000/svg}g")]
+    assert layers == ["object-0"] + [f"object-0-{k}" for k in ue.KINDS if k in kinds]

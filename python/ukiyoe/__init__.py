@@ -27,7 +27,7 @@ from . import stages
 from ._ukiyoe import __version__
 from .camera import Camera, Projection
 from .errors import DisplayError, InputTypeError, NoAdapterError
-from .frame import STAGES, Frame, Stroke
+from .frame import KINDS, STAGES, Frame, Stroke
 from .renderer import PAPER_COLOUR, AdapterInfo, Renderer, list_adapters
 from .scene import Light, Mesh, ObjectEdges, Scene, SceneObject, load_meshes
 from .styles import (
@@ -74,6 +74,7 @@ __all__ = [
     "RGB",
     "Renderer",
     "STAGES",
+    "KINDS",
     "Scene",
     "SceneObject",
     "Shading",

@@ -103,9 +103,16 @@ class _SceneDesc(TypedDict):
     lights: list[tuple[_Vec3, float]]
 
 _PolylineOut = tuple[
-    int, npt.NDArray[np.float32], npt.NDArray[np.uint32], int, float, npt.NDArray[np.float32]
+    int,
+    npt.NDArray[np.float32],
+    npt.NDArray[np.uint32],
+    int,
+    float,
+    npt.NDArray[np.float32],
+    npt.NDArray[np.uint8],
 ]
-"""(object index, (k, 2) float32 points, (m,) uint32 global edge ids)."""
+"""(object index, (k, 2) float32 points, (m,) uint32 global edge ids, stroke id, brush
+origin, (m,) float32 brush coordinate per edge, (m,) uint8 kind flags per edge)."""
 
 _Timings = list[tuple[str, float]]
 """(stage, milliseconds) in pipeline order."""

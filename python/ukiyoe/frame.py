@@ -13,9 +13,11 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from . import _ukiyoe
+from ._kinds import _KIND_FLAGS, KINDS
 from .styles import RGB
+from .svg import plot_paths
 
-__all__ = ["Frame", "Stroke", "STAGES"]
+__all__ = ["Frame", "Stroke", "STAGES", "KINDS"]
 
 STAGES: tuple[str, ...] = tuple(_ukiyoe.STAGES)
 """Names of :attr:`Frame.timings`, in pipeline order (the core's list)."""
@@ -25,6 +27,12 @@ def _no_arcs() -> np.ndarray:
     arcs = np.zeros(0, dtype=np.float32)
     arcs.flags.writeable = False
     return arcs
+
+
+def _no_kinds() -> np.ndarray:
+    kinds = np.zeros(0, dtype=np.uint8)
+    kinds.flags.writeable = False
+    return kinds
 
 
 @dataclass(frozen=True, eq=False)
@@ -44,6 +52,10 @@ class Stroke:
     frame before so that the texture stays on the model. Strokes straight from
     :func:`ukiyoe.stages.link` (reference pixels, before the chain memory) have ``id`` 0 and
     no ``edge_arc_px``.
+
+    ``edge_kinds`` ``(m,) uint8`` are each edge's kind flags this frame (1 boundary, 2
+    crease, 4 silhouette, or-ed, as :class:`ObjectEdges` has them); :attr:`kind` names the
+    stroke's kind by most of its edges.
     """
 
     object: int
@@ -54,6 +66,16 @@ class Stroke:
     id: int = 0
     arc_origin_px: float = 0.0
     edge_arc_px: np.ndarray = field(default_factory=_no_arcs)
+    edge_kinds: np.ndarray = field(default_factory=_no_kinds)
+
+    @property
+    def kind(self) -> str | None:
+        """``"silhouette"``, ``"boundary"`` or ``"crease"``: the kind most of the stroke's
+        edges have (silhouette, then boundary, on a tie); None without :attr:`edge_kinds`."""
+        if len(self.edge_kinds) == 0:
+            return None
+        counts = {k: int(np.count_nonzero(self.edge_kinds & _KIND_FLAGS[k])) for k in KINDS}
+        return max(KINDS, key=lambda k: counts[k])
 
     def __eq__(self, other: builtins.object) -> bool:
         if not isinstance(other, Stroke):
@@ -67,6 +89,7 @@ class Stroke:
             and np.array_equal(self.points, other.points)
             and np.array_equal(self.edges, other.edges)
             and np.array_equal(self.edge_arc_px, other.edge_arc_px)
+            and np.array_equal(self.edge_kinds, other.edge_kinds)
         )
 
     def __hash__(self) -> int:
@@ -152,7 +175,8 @@ class Frame:
     ) -> str:
         """The strokes as SVG: one ``<path>`` per polyline, with its stroke width and ink and
         ``id="stroke-N"`` from :attr:`Stroke.id`, so a stroke can be followed from frame to
-        frame; each object's paths in their own Inkscape layer (``object-N``).
+        frame; each object's paths in their own Inkscape layer (``object-N``), with a sub-layer
+        per kind of line (``object-N-silhouette``, ``-boundary``, ``-crease``).
 
         No segment is drawn twice (a repeated one starts a new subpath). For plotters,
         ``merge`` joins strokes that touch end to end into one path (its ``id`` is the first
@@ -161,8 +185,6 @@ class Frame:
         embedded beneath the strokes. Writes the text to ``path`` when given, atomically, and
         returns it.
         """
-        from .svg import plot_paths
-
         w, h = self.width, self.height
         lines = [
             '<?xml version="1.0" encoding="UTF-8"?>',
@@ -179,10 +201,19 @@ class Frame:
                 f'xlink:href="data:image/png;base64,{data}"/>'
             )
         drawn: set[tuple[tuple[float, float], tuple[float, float]]] = set()
-        for index, paths in plot_paths(self.strokes, merge=merge, order=order).items():
+        layer = None
+        for (index, kind), paths in plot_paths(self.strokes, merge=merge, order=order).items():
+            if layer != index:
+                if layer is not None:
+                    lines.append("</g>")
+                lines.append(
+                    f'<g id="object-{index}" inkscape:groupmode="layer" '
+                    f'inkscape:label="object {index}">'
+                )
+                layer = index
+            name = kind or "lines"
             lines.append(
-                f'<g id="object-{index}" inkscape:groupmode="layer" '
-                f'inkscape:label="object {index}">'
+                f'<g id="object-{index}-{name}" inkscape:groupmode="layer" inkscape:label="{name}">'
             )
             for p in paths:
                 d = _path_data(p.points, drawn)
@@ -200,6 +231,8 @@ class Frame:
                     f'stroke-width="{p.width_px:g}" stroke-linecap="round" '
                     f'stroke-linejoin="round"/>'
                 )
+            lines.append("</g>")
+        if layer is not None:
             lines.append("</g>")
         lines.append("</svg>")
         text = "\n".join(lines) + "\n"

@@ -221,11 +221,12 @@ def _scene(scene: Scene, camera: Camera) -> tuple[Any, Any]:
 
 
 def strokes_from(
-    scene: Scene, polylines: list[tuple[int, np.ndarray, np.ndarray, int, float, np.ndarray]]
+    scene: Scene,
+    polylines: list[tuple[int, np.ndarray, np.ndarray, int, float, np.ndarray, np.ndarray]],
 ) -> tuple[Stroke, ...]:
     """Native polylines as :class:`Stroke` s carrying their object's stroke width and ink."""
     strokes = []
-    for obj, points, edges, stroke_id, origin, arcs in polylines:
+    for obj, points, edges, stroke_id, origin, arcs, kinds in polylines:
         lines = scene.objects[obj].lines
         # The style stored its ink as RGB when it was made.
         ink = cast(RGB, lines.ink)
@@ -239,6 +240,7 @@ def strokes_from(
                 int(stroke_id),
                 float(origin),
                 _readonly(arcs),
+                _readonly(kinds),
             )
         )
     return tuple(strokes)

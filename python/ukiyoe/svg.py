@@ -1,8 +1,9 @@
 """Strokes as SVG for editors and pen plotters (:meth:`ukiyoe.Frame.to_svg`).
 
 The strokes of each object go to their own Inkscape layer (a ``<g>`` with
-``inkscape:groupmode="layer"``), so an editor shows them as layers and a plotter can take one
-at a time. Within a layer, :func:`plot_paths` can merge strokes that touch end to end (same
+``inkscape:groupmode="layer"``), with a sub-layer per kind of line (silhouette, boundary,
+crease: :attr:`ukiyoe.Stroke.kind`), so an editor shows them as layers and a plotter can take
+one at a time. Within a layer, :func:`plot_paths` can merge strokes that touch end to end (same
 width and ink) into one path, and order the paths to cut the pen's travel between them:
 nearest neighbour from the sheet's origin, each path entered from whichever end is nearer
 (flipped when that is its last point). :func:`pen_travel` measures that travel, so the two
@@ -18,6 +19,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ._kinds import KINDS
+
 if TYPE_CHECKING:
     from .frame import Stroke
 
@@ -30,11 +33,12 @@ TOUCH_PX = 0.5
 @dataclass(frozen=True)
 class PlotPath:
     """One SVG path: ``points`` ``(k, 2) float32`` in pixels, the ids of the strokes it draws
-    (several when merged), their object, width and ink."""
+    (several when merged), their object, kind, width and ink."""
 
     points: np.ndarray
     stroke_ids: tuple[int, ...]
     object: int
+    kind: str | None
     width_px: float
     ink: tuple[float, float, float]
 
@@ -43,12 +47,16 @@ class PlotPath:
         return self.points[0], self.points[-1]
 
     def reversed(self) -> PlotPath:
-        return PlotPath(self.points[::-1], self.stroke_ids, self.object, self.width_px, self.ink)
+        return PlotPath(
+            self.points[::-1], self.stroke_ids, self.object, self.kind, self.width_px, self.ink
+        )
 
 
 def _paths(strokes: Iterable[Stroke]) -> list[PlotPath]:
     return [
-        PlotPath(s.points, (s.id,), s.object, s.width_px, s.ink) for s in strokes if len(s.points)
+        PlotPath(s.points, (s.id,), s.object, s.kind, s.width_px, s.ink)
+        for s in strokes
+        if len(s.points)
     ]
 
 
@@ -63,8 +71,9 @@ def _merged(paths: list[PlotPath]) -> list[PlotPath]:
         while grown:
             grown = False
             for i, other in enumerate(open_paths):
-                if (other.object, other.width_px, other.ink) != (
+                if (other.object, other.kind, other.width_px, other.ink) != (
                     chain.object,
+                    chain.kind,
                     chain.width_px,
                     chain.ink,
                 ):
@@ -85,7 +94,7 @@ def _join(a: PlotPath, b: PlotPath) -> PlotPath | None:
         if np.linalg.norm(first.points[-1] - second.points[0]) <= TOUCH_PX:
             points = np.concatenate([first.points, second.points[1:]])
             ids = first.stroke_ids + second.stroke_ids
-            return PlotPath(points, ids, a.object, a.width_px, a.ink)
+            return PlotPath(points, ids, a.object, a.kind, a.width_px, a.ink)
     return None
 
 
@@ -111,24 +120,27 @@ def _ordered(paths: list[PlotPath]) -> list[PlotPath]:
 
 def plot_paths(
     strokes: Sequence[Stroke], *, merge: bool = False, order: bool = False
-) -> dict[int, list[PlotPath]]:
-    """The strokes as paths, grouped by object (in object order): merged where they touch end
-    to end when ``merge``, ordered to cut pen-up travel when ``order``, else in emission
-    order."""
-    groups: dict[int, list[PlotPath]] = {}
+) -> dict[tuple[int, str | None], list[PlotPath]]:
+    """The strokes as paths, grouped by object and kind (objects in order, then kinds as
+    :data:`ukiyoe.frame.KINDS` lists them): merged where they touch end to end when
+    ``merge``, ordered to cut pen-up travel when ``order``, else in emission order."""
+    groups: dict[tuple[int, str | None], list[PlotPath]] = {}
     for path in _paths(strokes):
-        groups.setdefault(path.object, []).append(path)
-    for key in sorted(groups):
-        paths = groups[key]
+        groups.setdefault((path.object, path.kind), []).append(path)
+    for key, paths in groups.items():
         if merge:
             paths = _merged(paths)
         if order:
             paths = _ordered(paths)
         groups[key] = paths
-    return dict(sorted(groups.items()))
+    return dict(sorted(groups.items(), key=lambda item: (item[0][0], _kind_rank(item[0][1]))))
 
 
-def pen_travel(groups: dict[int, list[PlotPath]]) -> float:
+def _kind_rank(kind: str | None) -> int:
+    return KINDS.index(kind) if kind in KINDS else len(KINDS)
+
+
+def pen_travel(groups: dict[tuple[int, str | None], list[PlotPath]]) -> float:
     """Pen-up travel in pixels to draw ``groups`` layer after layer, starting at the origin."""
     pen = np.zeros(2, dtype=np.float64)
     travel = 0.0

@@ -34,6 +34,8 @@ pub struct Polyline {
     pub arc_origin_px: f32,
     /// Per edge: the brush coordinate where its part begins (empty until assigned).
     pub edge_arc_px: Vec<f32>,
+    /// Per edge: its [`crate::important::kind`] flags this frame (empty until assigned).
+    pub edge_kinds: Vec<u8>,
     /// How much shorter than the minimum length it may be and still be drawn: the chain
     /// memory lets a chain drawn last frame stay while it shrinks a little, so strokes near
     /// the minimum do not flicker.
@@ -58,6 +60,7 @@ impl Polyline {
                 .map(|[a, b]| [a + offset, b + offset]),
         );
         self.edge_arc_px.clear();
+        self.edge_kinds.clear();
     }
 
     /// The same path travelled the other way (brush coordinates are left to the chain memory).
@@ -74,6 +77,7 @@ impl Polyline {
             *span = [last - span[1], last - span[0]];
         }
         self.edge_arc_px.clear();
+        self.edge_kinds.reverse();
     }
 }
 

@@ -365,7 +365,8 @@ pub fn mat4_from_rows(rows: [f32; 16]) -> Mat4 {
 }
 
 /// One polyline: (object index, (k, 2) float32 points, (m,) uint32 global edge ids, stroke
-/// id, brush origin in pixels, (m,) float32 brush coordinate of each edge's start).
+/// id, brush origin in pixels, (m,) float32 brush coordinate of each edge's start, (m,) uint8
+/// kind flags of each edge).
 pub type PolylineOut<'py> = (
     u32,
     Bound<'py, PyArray2<f32>>,
@@ -373,6 +374,7 @@ pub type PolylineOut<'py> = (
     u64,
     f32,
     Bound<'py, PyArray1<f32>>,
+    Bound<'py, PyArray1<u8>>,
 );
 
 pub fn polylines_out<'py>(
@@ -390,6 +392,7 @@ pub fn polylines_out<'py>(
                 p.id,
                 p.arc_origin_px,
                 PyArray1::from_slice(py, &p.edge_arc_px),
+                PyArray1::from_slice(py, &p.edge_kinds),
             ))
         })
         .collect()
