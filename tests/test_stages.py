@@ -168,3 +168,31 @@ def test_reference_scale_changes_the_analysis_not_the_output(gpu: ue.AdapterInfo
         assert frame.image.shape[:2] == (SMALL[1], SMALL[0])
         points = np.concatenate([s.points for s in frame.strokes])
         assert points[:, 0].max() <= SMALL[0] and points[:, 1].max() <= SMALL[1]
+
+
+def test_each_kind_of_stroke_is_as_wide_as_its_style_asks(gpu: ue.AdapterInfo) -> None:
+    # The sphere draws silhouettes, the cube creases: both kinds in one scene.
+    scene = ue.Scene()
+    lines = ue.LineStyle(silhouette_width_scale=2.5, crease_width_scale=0.5, boundary_width_scale=1)
+    scene.add_mesh(cube_arrays(), lines=lines)
+    from ukiyoe.coherence import icosphere
+
+    sphere = icosphere(2)
+    place = np.eye(4)
+    place[:3, 3] = (2.5, 0.0, 0.0)
+    scene.add_mesh(sphere, lines=lines, transform=place)
+    renderer = ue.Renderer(*SMALL)
+    camera = ue.Camera.fit(scene, 30, 20, renderer.aspect)
+    frame = renderer.render_frame(scene, camera, keep_ids=True)
+    kinds = {s.kind for s in frame.strokes}
+    assert {"silhouette", "crease"} <= kinds
+    for s in frame.strokes:
+        scale = {"silhouette": 2.5, "crease": 0.5, "boundary": 1.0}[s.kind]
+        assert s.width_px == pytest.approx(lines.stroke_width_px * scale)
+    # The ribbons the core builds are as wide as the strokes say (the two kind rules agree).
+    assert frame.ids is not None
+    strokes = ue.stages.link(scene, camera, frame.ids)
+    ribbons = ue.stages.strips(scene, camera, frame.ids, *SMALL)
+    for index in np.unique(ribbons.polyline):
+        widths = ribbons.width_px[ribbons.polyline == index]
+        assert np.allclose(widths, strokes[int(index)].width_px)

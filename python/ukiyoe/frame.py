@@ -35,6 +35,16 @@ def _no_kinds() -> np.ndarray:
     return kinds
 
 
+def stroke_kind(edge_kinds: np.ndarray) -> str | None:
+    """The kind most of ``edge_kinds`` (kind flags) have, silhouette then boundary on a tie;
+    the core's ``important::dominant_kind``, which sizes the stroke's ribbon (a test pins
+    the two together)."""
+    if len(edge_kinds) == 0:
+        return None
+    counts = {k: int(np.count_nonzero(edge_kinds & _KIND_FLAGS[k])) for k in KINDS}
+    return max(KINDS, key=lambda k: counts[k])
+
+
 @dataclass(frozen=True, eq=False)
 class Stroke:
     """One drawn polyline.
@@ -72,10 +82,7 @@ class Stroke:
     def kind(self) -> str | None:
         """``"silhouette"``, ``"boundary"`` or ``"crease"``: the kind most of the stroke's
         edges have (silhouette, then boundary, on a tie); None without :attr:`edge_kinds`."""
-        if len(self.edge_kinds) == 0:
-            return None
-        counts = {k: int(np.count_nonzero(self.edge_kinds & _KIND_FLAGS[k])) for k in KINDS}
-        return max(KINDS, key=lambda k: counts[k])
+        return stroke_kind(self.edge_kinds)
 
     def __eq__(self, other: builtins.object) -> bool:
         if not isinstance(other, Stroke):

@@ -11,7 +11,7 @@ from . import _ukiyoe
 from ._checks import _count, _flag, _number
 from .camera import Camera
 from .errors import _type_error
-from .frame import Frame, Stroke
+from .frame import Frame, Stroke, stroke_kind
 from .scene import Scene, _native_view, _readonly
 from .styles import PAPER_COLOUR, RGB, ColourLike, rgb
 
@@ -230,12 +230,14 @@ def strokes_from(
         lines = scene.objects[obj].lines
         # The style stored its ink as RGB when it was made.
         ink = cast(RGB, lines.ink)
+        kind = stroke_kind(kinds)
+        scale = 1.0 if kind is None else getattr(lines, f"{kind}_width_scale")
         strokes.append(
             Stroke(
                 obj,
                 _readonly(points),
                 _readonly(edges),
-                lines.stroke_width_px,
+                lines.stroke_width_px * scale,
                 ink,
                 int(stroke_id),
                 float(origin),

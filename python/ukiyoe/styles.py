@@ -298,6 +298,9 @@ class LineStyle:
     - ``brush``: None for the procedural ink brush, or a :class:`Texture` (u along the
       stroke, v across, alpha as coverage).
     - ``enabled``: False draws no lines for the object.
+    - ``silhouette_width_scale``, ``boundary_width_scale``, ``crease_width_scale``: factors
+      on ``stroke_width_px`` for strokes of each kind (:attr:`Stroke.kind`), [0, 16]; e.g.
+      1.3 for silhouettes makes the contour heavier than the folds, as in prints.
     """
 
     ink: ColourLike = (0.08, 0.07, 0.07)
@@ -314,12 +317,18 @@ class LineStyle:
     silhouettes: bool = True
     brush: Texture | np.ndarray | None = None
     enabled: bool = True
+    silhouette_width_scale: float = 1.0
+    boundary_width_scale: float = 1.0
+    crease_width_scale: float = 1.0
 
     def __post_init__(self) -> None:
         ink = rgb(self.ink, "ink")
         _set(self, "ink", ink)
         for name in (
             "stroke_width_px",
+            "silhouette_width_scale",
+            "boundary_width_scale",
+            "crease_width_scale",
             "crease_angle_deg",
             "max_link_angle_deg",
             "min_length_px",

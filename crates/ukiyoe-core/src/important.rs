@@ -11,6 +11,19 @@ pub mod kind {
     pub const SILHOUETTE: u8 = 4;
 }
 
+/// The kind of line most of `flags` (edge [`kind`] flags) have, as one [`kind`] bit:
+/// silhouette, then boundary, then crease on a tie; 0 for no flags. Python's `Stroke.kind`
+/// follows the same rule.
+pub fn dominant_kind(flags: &[u8]) -> u8 {
+    let count = |k: u8| flags.iter().filter(|&&f| f & k != 0).count();
+    [kind::SILHOUETTE, kind::BOUNDARY, kind::CREASE]
+        .into_iter()
+        .filter(|_| !flags.is_empty())
+        .rev()
+        .max_by_key(|&k| count(k))
+        .unwrap_or(0)
+}
+
 /// The important edges of one object for one view.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ImportantEdges {
@@ -208,5 +221,17 @@ mod tests {
             Viewer::Point(Vec3::splat(10.0)),
         );
         assert!(e.ids.is_empty());
+    }
+
+    #[test]
+    fn a_stroke_is_of_the_kind_most_of_its_edges_are() {
+        use kind::{BOUNDARY, CREASE, SILHOUETTE};
+        assert_eq!(dominant_kind(&[CREASE, CREASE, SILHOUETTE]), CREASE);
+        assert_eq!(dominant_kind(&[CREASE, SILHOUETTE]), SILHOUETTE);
+        assert_eq!(
+            dominant_kind(&[BOUNDARY, BOUNDARY | CREASE, CREASE]),
+            BOUNDARY
+        );
+        assert_eq!(dominant_kind(&[]), 0);
     }
 }

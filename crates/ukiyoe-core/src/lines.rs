@@ -257,18 +257,31 @@ pub fn traced_stages(
     Ok((edges, visible, traced))
 }
 
-/// [`traced_stages`] then the stateless link: polylines in the id image's pixels.
+/// [`traced_stages`] then the stateless link: polylines in the id image's pixels, with their
+/// edges' kinds.
 pub fn linked_stages(scene: &Scene, camera: &Camera, ids: &IdImage) -> Result<Vec<Polyline>> {
     let (edges, visible, traced) = traced_stages(scene, camera, ids)?;
-    Ok(link_traced(
-        scene,
-        camera,
-        &edges,
-        &traced,
-        &visible,
-        ids.grid(),
-        None,
-    ))
+    let mut polylines = link_traced(scene, camera, &edges, &traced, &visible, ids.grid(), None);
+    assign_edge_kinds(&mut polylines, &edges);
+    Ok(polylines)
+}
+
+/// Gives each polyline its edges' kind flags this frame (from `edges`, the frame's important
+/// edges), which choose the stroke's width by kind.
+pub fn assign_edge_kinds(polylines: &mut [Polyline], edges: &[ObjectEdges]) {
+    for p in polylines {
+        let Some(e) = edges.iter().find(|e| e.object == p.object) else {
+            continue;
+        };
+        p.edge_kinds = p
+            .edges
+            .iter()
+            .map(|&id| {
+                let local = id.wrapping_sub(e.id_offset).wrapping_sub(1);
+                e.important.flags.get(local as usize).copied().unwrap_or(0)
+            })
+            .collect();
+    }
 }
 
 /// The whole analysis of a reference image `ids` rendered from `scene` and `camera` with the
@@ -352,6 +365,7 @@ pub fn analyse(
         &|o, v| vertices.get(o)?.pixel(v),
         &mut polylines,
     );
+    assign_edge_kinds(&mut polylines, edges);
     timings.link = ms_since(start);
 
     let start = Instant::now();

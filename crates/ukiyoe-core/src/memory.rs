@@ -186,7 +186,7 @@ impl ChainMemory {
     }
 
     /// Gives `polylines` (output pixels, as linked with this memory's hints) their stroke ids,
-    /// brush origins, per-edge brush coordinates and edge kinds, then remembers them as the chains of
+    /// brush origins and per-edge brush coordinates, then remembers them as the chains of
     /// this frame. `edges` are the frame's important edges (for the global → local ids).
     ///
     /// A new chain takes the id of the previous chain it shares the most edges with, the
@@ -238,10 +238,6 @@ impl ChainMemory {
                 ),
                 None => vec![None; mine.len()],
             };
-            let kinds: &[u8] = edges
-                .iter()
-                .find(|e| e.object as usize == index)
-                .map_or(&[], |e| &e.important.flags);
             let graph = object.mesh.edges();
             let edge_pixels = |local_edge: u32| {
                 let edge = graph.edges().get(local_edge as usize)?;
@@ -314,11 +310,7 @@ impl ChainMemory {
                 p.id = id;
                 p.arc_origin_px = origin;
                 p.edge_arc_px = arc.iter().map(|a| a + origin).collect();
-                p.edge_kinds = p
-                    .edges
-                    .iter()
-                    .map(|&e| kinds.get(local(e) as usize).copied().unwrap_or(0))
-                    .collect();
+
                 let p = &polylines[i];
                 let ends_along = [End::First, End::Last].map(|side| {
                     let &e = p.edges.get(side.edge_index(p.edges.len()))?;

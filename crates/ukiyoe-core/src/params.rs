@@ -20,6 +20,37 @@ impl Default for EdgeKindSwitches {
     }
 }
 
+/// Stroke width factors by the kind of line a stroke is ([`crate::important::dominant_kind`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct KindWidths {
+    pub silhouette: f32,
+    pub boundary: f32,
+    pub crease: f32,
+}
+
+impl Default for KindWidths {
+    fn default() -> Self {
+        Self {
+            silhouette: 1.0,
+            boundary: 1.0,
+            crease: 1.0,
+        }
+    }
+}
+
+impl KindWidths {
+    /// The factor for a stroke of kind `kind` (a [`crate::important::kind`] bit; 1 for none).
+    pub fn of(&self, kind: u8) -> f32 {
+        use crate::important::kind::{BOUNDARY, CREASE, SILHOUETTE};
+        match kind {
+            SILHOUETTE => self.silhouette,
+            BOUNDARY => self.boundary,
+            CREASE => self.crease,
+            _ => 1.0,
+        }
+    }
+}
+
 /// Everything that shapes an object's lines, from important edges to stroke ribbons.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LineParams {
@@ -36,6 +67,8 @@ pub struct LineParams {
     pub max_link_angle_deg: f32,
     /// Stroke width in output pixels.
     pub stroke_width_px: f32,
+    /// Factors on the stroke width by the kind of line (silhouette, boundary, crease).
+    pub kind_widths: KindWidths,
     /// Polylines shorter than this (output pixels) are dropped.
     pub min_length_px: f32,
     /// Cap on the mitre scale of corner ribs.
@@ -52,6 +85,7 @@ impl Default for LineParams {
             link_depth: 3,
             max_link_angle_deg: 60.0,
             stroke_width_px: 3.0,
+            kind_widths: KindWidths::default(),
             min_length_px: 4.0,
             scale_limit: 3.0,
         }
@@ -69,6 +103,10 @@ impl LineParams {
         check_range("crease_angle_deg", self.crease_angle_deg, 0.0, 180.0)?;
         check_range("max_link_angle_deg", self.max_link_angle_deg, 0.0, 180.0)?;
         check_range("stroke_width_px", self.stroke_width_px, 0.0, 1024.0)?;
+        let k = self.kind_widths;
+        check_range("silhouette_width_scale", k.silhouette, 0.0, 16.0)?;
+        check_range("boundary_width_scale", k.boundary, 0.0, 16.0)?;
+        check_range("crease_width_scale", k.crease, 0.0, 16.0)?;
         check_range("min_length_px", self.min_length_px, 0.0, f32::MAX)?;
         check_range("scale_limit", self.scale_limit, 1.0, 1000.0)?;
         if self.search_width_px > MAX_SEARCH_WIDTH_PX {

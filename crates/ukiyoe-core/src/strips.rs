@@ -4,8 +4,9 @@
 use glam::Vec2;
 
 use crate::camera::PixelGrid;
+use crate::important::dominant_kind;
 use crate::link::Polyline;
-use crate::params::LineParams;
+use crate::params::{KindWidths, LineParams};
 
 /// One ribbon vertex. Keep in sync with the stroke pass's vertex layout.
 #[repr(C)]
@@ -41,6 +42,8 @@ pub struct Strips {
 pub struct StripParams {
     /// Ribbon width in output pixels.
     pub width_px: f32,
+    /// Factors on the width by the stroke's kind of line.
+    pub kind_widths: KindWidths,
     /// Polylines shorter than this (output pixels) are dropped.
     pub min_length_px: f32,
     /// Cap on the mitre scale of corner ribs (at least 1).
@@ -51,6 +54,7 @@ impl From<&LineParams> for StripParams {
     fn from(p: &LineParams) -> Self {
         Self {
             width_px: p.stroke_width_px,
+            kind_widths: p.kind_widths,
             min_length_px: p.min_length_px,
             scale_limit: p.scale_limit,
         }
@@ -94,8 +98,9 @@ pub fn build_strips(
         let Some(p) = params.get(polyline.object as usize) else {
             continue;
         };
-        let width = if p.width_px.is_finite() {
-            p.width_px.max(0.0)
+        let width = p.width_px * p.kind_widths.of(dominant_kind(&polyline.edge_kinds));
+        let width = if width.is_finite() {
+            width.max(0.0)
         } else {
             0.0
         };
@@ -322,6 +327,7 @@ mod tests {
     fn params(width_px: f32, min_length_px: f32, scale_limit: f32) -> StripParams {
         StripParams {
             width_px,
+            kind_widths: KindWidths::default(),
             min_length_px,
             scale_limit,
         }
@@ -563,5 +569,35 @@ mod tests {
             .collect();
         assert_eq!(widths, vec![(0, 2.0), (0, 2.0), (1, 6.0), (1, 6.0)]);
         assert!((rib_at(&strips, 2).length() - 6.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn a_stroke_is_as_wide_as_its_kind_asks() {
+        use crate::important::kind;
+
+        let grid = PixelGrid {
+            width: 64,
+            height: 64,
+        };
+        let mut line = polyline(0, &[(4.0, 4.0), (40.0, 4.0)]);
+        line.edges = vec![1, 2];
+        let widths = KindWidths {
+            silhouette: 2.0,
+            boundary: 1.0,
+            crease: 0.5,
+        };
+        let p = StripParams {
+            kind_widths: widths,
+            ..params(3.0, 0.0, 3.0)
+        };
+        for (flags, width) in [
+            (vec![kind::SILHOUETTE, kind::CREASE], 6.0),
+            (vec![kind::CREASE, kind::CREASE], 1.5),
+            (vec![], 3.0),
+        ] {
+            line.edge_kinds = flags;
+            let strips = build_strips(std::slice::from_ref(&line), grid, grid, &[p]);
+            assert!(strips.vertices.iter().all(|v| v.width_px == width));
+        }
     }
 }

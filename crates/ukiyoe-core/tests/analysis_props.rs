@@ -380,7 +380,7 @@ proptest! {
         let grid = PixelGrid { width: 64, height: 64 };
         let points = points.iter().map(|&p| Vec2::from(p)).collect();
         let line = Polyline { object: 0, points, ..Polyline::default() };
-        let params = StripParams { width_px, min_length_px: 0.0, scale_limit };
+        let params = StripParams { width_px, min_length_px: 0.0, scale_limit, ..StripParams::from(&LineParams::default()) };
         let strips = build_strips(std::slice::from_ref(&line), grid, grid, &[params]);
         let centres: Vec<Vec2> = strips
             .vertices

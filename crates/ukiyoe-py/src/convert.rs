@@ -8,7 +8,7 @@ use pyo3::prelude::*;
 use ukiyoe_core::camera::{Camera, Projection};
 use ukiyoe_core::frame::Timings;
 use ukiyoe_core::link::Polyline;
-use ukiyoe_core::params::{EdgeKindSwitches, LineParams};
+use ukiyoe_core::params::{EdgeKindSwitches, KindWidths, LineParams};
 use ukiyoe_core::scene::{Light, Object, Scene};
 use ukiyoe_core::style::{
     Brush, BuiltinPattern, ColourStyle, Fill, Image, LineStyle, Noise, PatternSource, Rgb, Shading,
@@ -261,6 +261,12 @@ pub struct LineDesc<'py> {
     #[pyo3(attribute)]
     stroke_width_px: f32,
     #[pyo3(attribute)]
+    silhouette_width_scale: f32,
+    #[pyo3(attribute)]
+    boundary_width_scale: f32,
+    #[pyo3(attribute)]
+    crease_width_scale: f32,
+    #[pyo3(attribute)]
     min_length_px: f32,
     #[pyo3(attribute)]
     scale_limit: f32,
@@ -281,6 +287,11 @@ impl LineDesc<'_> {
                 link_depth: self.link_depth,
                 max_link_angle_deg: self.max_link_angle_deg,
                 stroke_width_px: self.stroke_width_px,
+                kind_widths: KindWidths {
+                    silhouette: self.silhouette_width_scale,
+                    boundary: self.boundary_width_scale,
+                    crease: self.crease_width_scale,
+                },
                 min_length_px: self.min_length_px,
                 scale_limit: self.scale_limit,
             },
