@@ -13,6 +13,7 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from . import _ukiyoe
+from ._files import atomic_outputs
 from ._kinds import _KIND_FLAGS, KINDS
 from .styles import RGB
 from .svg import plot_paths
@@ -244,7 +245,8 @@ class Frame:
         lines.append("</svg>")
         text = "\n".join(lines) + "\n"
         if path is not None:
-            _write_atomically(Path(path), text)
+            with atomic_outputs(Path(path)) as (partial,):
+                partial.write_text(text, encoding="utf-8")
         return text
 
     def __repr__(self) -> str:
@@ -256,16 +258,6 @@ class Frame:
 
 INKSCAPE_NS = "http://www.inkscape.org/namespaces/inkscape"
 """The namespace of Inkscape's layer attributes."""
-
-
-def _write_atomically(path: Path, text: str) -> None:
-    """Writes ``text`` to a temporary file beside ``path``, then renames it into place."""
-    partial = path.with_name(f".{path.name}.{os.getpid()}.partial")
-    try:
-        partial.write_text(text, encoding="utf-8")
-        os.replace(partial, path)
-    finally:
-        partial.unlink(missing_ok=True)
 
 
 def _path_data(
