@@ -141,6 +141,13 @@ def _far_origin(centre: np.ndarray, radius: float) -> np.ndarray:
     return np.round(np.asarray(centre, dtype=np.float64) / step) * step
 
 
+def _bounds_origin(points: np.ndarray) -> np.ndarray:
+    """:func:`_far_origin` of the bounding box of ``points`` (n, 3)."""
+    low = points.min(axis=0).astype(np.float64)
+    high = points.max(axis=0).astype(np.float64)
+    return _far_origin((low + high) / 2, float(np.max(high - low)) / 2)
+
+
 def _shifted(origin: np.ndarray) -> np.ndarray:
     """The 4x4 translation by ``origin``."""
     m = np.eye(4)
@@ -177,10 +184,14 @@ class Mesh:
         triangles = _faces(faces, len(points))
         if len(triangles) == 0:
             raise ValueError("faces is empty: the mesh has no triangles")
-        wide = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
-        low, high = wide.min(axis=0), wide.max(axis=0)
-        self._offset = _far_origin((low + high) / 2, float(np.max(high - low)) / 2)
-        self._native = _ukiyoe.Mesh((wide - self._offset).astype(np.float32), triangles)
+        # The float32 bounds tell whether the mesh is far from its origin (see _far_origin);
+        # only a far one is re-centred, on bounds and positions taken again in float64.
+        self._offset = _bounds_origin(points)
+        if self._offset.any():
+            wide = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
+            self._offset = _bounds_origin(wide)
+            points = (wide - self._offset).astype(np.float32)
+        self._native = _ukiyoe.Mesh(points, triangles)
 
     @classmethod
     def from_trimesh(cls, mesh: trimesh.Trimesh | trimesh.Scene) -> Mesh:
