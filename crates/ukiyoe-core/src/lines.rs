@@ -373,9 +373,9 @@ pub fn analyse(
     let mut strips = line_strips(scene, &polylines, output, output);
     keep_drawn(&mut polylines, &mut strips);
     memory.set_drawn(polylines.iter().map(|p| p.id));
-    // The grace is the memory's word to the strips stage, not part of the stroke.
+    // The offset is the memory's word to the strips stage, not part of the stroke.
     for p in &mut polylines {
-        p.length_grace_px = 0.0;
+        p.min_length_offset_px = 0.0;
     }
     timings.strips = ms_since(start);
 

@@ -36,10 +36,10 @@ pub struct Polyline {
     pub edge_arc_px: Vec<f32>,
     /// Per edge: its [`crate::important::kind`] flags this frame (empty until assigned).
     pub edge_kinds: Vec<u8>,
-    /// How much shorter than the minimum length it may be and still be drawn: the chain
-    /// memory lets a chain drawn last frame stay while it shrinks a little, so strokes near
-    /// the minimum do not flicker.
-    pub length_grace_px: f32,
+    /// Added to the minimum length it must have to be drawn, by the chain memory: negative
+    /// lets a chain drawn last frame stay while it shrinks a little, positive holds back a
+    /// short chain that is new this frame, so strokes near the minimum do not flicker.
+    pub min_length_offset_px: f32,
 }
 
 impl Polyline {

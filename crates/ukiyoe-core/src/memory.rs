@@ -9,7 +9,9 @@
 //! its brush coordinate origin is chosen by a robust vote (the median) over the shared edges,
 //! so that they keep their place along the brush. An end on the same edge as last frame stays
 //! where it was along the edge while the traced end is within [`END_HOLD_PX`] of it, and
-//! otherwise follows it at that distance.
+//! otherwise follows it at that distance, a few pixels a frame at most. A short chain that
+//! shares no edge with the frame before waits a frame before it is drawn, so pieces of an
+//! outline that flash into the id image for one frame do not blink.
 
 use glam::Vec2;
 
@@ -29,6 +31,16 @@ pub const END_HOLD_PX: f32 = 2.0;
 /// The share of the minimum stroke length a chain drawn last frame may lose and still be
 /// drawn: strokes near the minimum would otherwise flicker as their length wavers.
 const LENGTH_GRACE: f32 = 0.5;
+
+/// The length (output pixels) a chain sharing no edge with the previous frame's must have to
+/// be drawn at once; a shorter one is drawn from the next frame on, if it is still there.
+/// Short pieces of an outline that are in the id image for a single frame (most of those that
+/// appear at all) would otherwise blink.
+const NEW_CHAIN_MIN_PX: f32 = 16.0;
+
+/// The most (output pixels along its edge) a held stroke end moves in a frame: an end whose
+/// traced place wavers by more than the hold follows it this slowly, so it does not jump.
+const END_STEP_PX: f32 = 2.0;
 
 /// Beyond this (output pixels along the edge) an end has moved for real (its visible part
 /// grew or shrank) and is taken as traced.
@@ -250,11 +262,16 @@ impl ChainMemory {
                     if along.is_some_and(|c| runs_against(previous, c, &polylines[i], local)) {
                         polylines[i].reverse();
                     }
+                    if along.is_none() {
+                        polylines[i].min_length_offset_px =
+                            (NEW_CHAIN_MIN_PX - object.lines.params.min_length_px).max(0.0);
+                    }
                     if let Some(c) = matched {
                         let old = &previous.chains[c];
                         let p = &mut polylines[i];
                         if old.drawn {
-                            p.length_grace_px = LENGTH_GRACE * object.lines.params.min_length_px;
+                            p.min_length_offset_px =
+                                -LENGTH_GRACE * object.lines.params.min_length_px;
                         }
                         for side in [End::First, End::Last] {
                             let k = side.edge_index(p.edges.len());
@@ -420,7 +437,8 @@ fn hold_end(p: &mut Polyline, side: End, ab: [Vec2; 2], held: f32) {
     let wanted = if moved.abs() <= END_HOLD_PX {
         before
     } else {
-        now - END_HOLD_PX.copysign(moved)
+        let behind = now - END_HOLD_PX.copysign(moved);
+        before + (behind - before).clamp(-END_STEP_PX, END_STEP_PX)
     };
     let inner_at = fraction_along(ab, p.points[inner]) * length;
     let (low, high) = if inner_at > now {
@@ -707,9 +725,10 @@ mod tests {
         // Within the hold: stays.
         assert_eq!(end_after(14.5, &mut memory), 13.0);
         assert_eq!(end_after(11.5, &mut memory), 13.0);
-        // Further: follows, the hold behind.
+        // Further: follows, the hold behind, at most a step a frame.
         assert_eq!(end_after(17.0, &mut memory), 17.0 - END_HOLD_PX);
-        assert_eq!(end_after(10.5, &mut memory), 10.5 + END_HOLD_PX);
+        assert_eq!(end_after(11.5, &mut memory), 11.5 + END_HOLD_PX);
+        assert_eq!(end_after(18.5, &mut memory), 13.5 + END_STEP_PX);
         // Moved for real: taken as traced.
         memory.clear();
         assert_eq!(end_after(19.0, &mut memory), 19.0);
@@ -722,16 +741,41 @@ mod tests {
         let mut memory = ChainMemory::default();
         let mut first = vec![line(0.0, &[1, 2])];
         memory.carry(&scene, &edges(), &flat(&scene), &mut first);
-        assert_eq!(first[0].length_grace_px, 0.0);
+        assert_eq!(first[0].min_length_offset_px, 0.0);
         memory.set_drawn([first[0].id]);
         let mut second = vec![line(0.0, &[1, 2])];
         memory.carry(&scene, &edges(), &flat(&scene), &mut second);
         let min_length = scene.objects[0].lines.params.min_length_px;
-        assert_eq!(second[0].length_grace_px, LENGTH_GRACE * min_length);
+        assert_eq!(second[0].min_length_offset_px, -LENGTH_GRACE * min_length);
         // Not drawn in the frame before: no grace.
         memory.set_drawn([]);
         let mut third = vec![line(0.0, &[1, 2])];
         memory.carry(&scene, &edges(), &flat(&scene), &mut third);
-        assert_eq!(third[0].length_grace_px, 0.0);
+        assert_eq!(third[0].min_length_offset_px, 0.0);
+    }
+
+    #[test]
+    fn a_short_new_chain_is_drawn_from_its_second_frame() {
+        let scene = scene();
+        let min_length = scene.objects[0].lines.params.min_length_px;
+        let mut memory = ChainMemory::default();
+        // The first frame of an object is drawn as without memory.
+        let mut first = vec![line(0.0, &[1])];
+        memory.carry(&scene, &edges(), &flat(&scene), &mut first);
+        assert_eq!(first[0].min_length_offset_px, 0.0);
+        memory.set_drawn([first[0].id]);
+        // A chain sharing no edge with the frame before must be long to be drawn at once.
+        let mut second = vec![line(0.0, &[1]), line(30.0, &[4])];
+        memory.carry(&scene, &edges(), &flat(&scene), &mut second);
+        assert_eq!(
+            second[1].min_length_offset_px,
+            NEW_CHAIN_MIN_PX - min_length
+        );
+        memory.set_drawn([second[0].id]);
+        // Still there: no longer new.
+        let mut third = vec![line(0.0, &[1]), line(30.0, &[4])];
+        memory.carry(&scene, &edges(), &flat(&scene), &mut third);
+        assert_eq!(third[1].id, second[1].id);
+        assert_eq!(third[1].min_length_offset_px, 0.0);
     }
 }

@@ -77,13 +77,11 @@ const SAME_POINT_PX: f32 = 1e-3;
 ///
 /// Points are scaled to the output first (x and y separately), non-finite and repeated points
 /// dropped, segments shorter than the stroke width merged into their neighbours (see
-/// [`merge_short_segments`]), and polylines shorter than the minimum length (less their
-/// `length_grace_px`) dropped. A rib at
-/// each vertex is
-/// perpendicular to v[i+1] − v[i−1] (the single segment at the ends), half the width on each
-/// side, and corner ribs are lengthened by f = |r| / (r · n), with n the mean of the two
-/// adjacent segment normals (exactly the mitre when the two segments are equally long),
-/// capped by the scale limit. The brush runs along the arc length from the polyline's
+/// [`merge_short_segments`]), and polylines shorter than the minimum length (plus their
+/// `min_length_offset_px`) dropped. A rib at each vertex is perpendicular to v[i+1] − v[i−1]
+/// (the single segment at the ends), half the width on each side, and corner ribs are
+/// lengthened by f = |r| / (r · n), with n the mean of the two adjacent segment normals
+/// (exactly the mitre when the two segments are equally long), capped by the scale limit. The brush runs along the arc length from the polyline's
 /// `arc_origin_px`.
 pub fn build_strips(
     polylines: &[Polyline],
@@ -110,10 +108,8 @@ pub fn build_strips(
             continue;
         }
         let total = along[along.len() - 1];
-        let grace = polyline
-            .length_grace_px
-            .clamp(0.0, p.min_length_px.max(0.0));
-        if !(total.is_finite() && total >= p.min_length_px - grace) {
+        let min_length = (p.min_length_px + polyline.min_length_offset_px).max(0.0);
+        if !(total.is_finite() && total >= min_length) {
             continue;
         }
         let limit = if p.scale_limit.is_finite() {
