@@ -3,8 +3,11 @@
 // target, depth-tested so hidden parts of edges are not drawn. 0 stays background.
 
 @vertex
-fn vs_depth(@location(0) position: vec3<f32>) -> @builtin(position) vec4<f32> {
-    return object_data.reference_clip_from_object * vec4<f32>(position, 1.0);
+fn vs_depth(
+    @location(0) position: vec3<f32>,
+    @builtin(instance_index) object: u32,
+) -> @builtin(position) @invariant vec4<f32> {
+    return objects[object].reference_clip_from_object * vec4<f32>(position, 1.0);
 }
 
 struct EdgeOut {
@@ -12,11 +15,16 @@ struct EdgeOut {
     @location(0) @interpolate(flat) id: u32,
 }
 
-// Two vertices per important edge (a line list), both with the edge's id.
+// Two vertices per important edge (a line list), both with the edge's id and its object's
+// index, so all objects' edges are one draw.
 @vertex
-fn vs_edge(@location(0) position: vec3<f32>, @location(1) id: u32) -> EdgeOut {
+fn vs_edge(
+    @location(0) position: vec3<f32>,
+    @location(1) id: u32,
+    @location(2) object: u32,
+) -> EdgeOut {
     var out: EdgeOut;
-    out.clip = object_data.reference_clip_from_object * vec4<f32>(position, 1.0);
+    out.clip = objects[object].reference_clip_from_object * vec4<f32>(position, 1.0);
     out.id = id;
     return out;
 }

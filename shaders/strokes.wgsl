@@ -24,6 +24,7 @@ struct StrokeIn {
     @location(3) length_px: f32,
     @location(4) width_px: f32,
     @location(5) arc_origin_px: f32,
+    @location(6) object: u32,
 }
 
 struct StrokeOut {
@@ -35,6 +36,7 @@ struct StrokeOut {
     // The brush coordinate: arc length from the stroke's carried origin, so the texture
     // stays where it was on the model when the stroke grows or shrinks at its ends.
     @location(4) brush_px: f32,
+    @location(5) @interpolate(flat) object: u32,
 }
 
 @vertex
@@ -46,6 +48,7 @@ fn vs_stroke(in: StrokeIn) -> StrokeOut {
     out.length_px = in.length_px;
     out.width_px = in.width_px;
     out.brush_px = in.arc_origin_px + in.along_px;
+    out.object = in.object;
     return out;
 }
 
@@ -75,5 +78,6 @@ fn fs_stroke(in: StrokeOut) -> @location(0) vec4<f32> {
         let body = clamp((1.0 - abs(in.across)) / edge + 0.5, 0.0, 1.0);
         coverage = body * image.a;
     }
-    return vec4<f32>(encode_output(object_data.line_ink.rgb), coverage * object_data.line_ink.a);
+    let line_ink = objects[in.object].line_ink;
+    return vec4<f32>(encode_output(line_ink.rgb), coverage * line_ink.a);
 }

@@ -47,12 +47,12 @@ const FILTERABLE: wgpu::TextureSampleType = wgpu::TextureSampleType::Float { fil
 
 impl Layouts {
     pub fn new(device: &wgpu::Device) -> Self {
-        let uniform = |dynamic: bool, size: usize| wgpu::BindGroupLayoutEntry {
+        let buffer = |ty: wgpu::BufferBindingType, size: usize| wgpu::BindGroupLayoutEntry {
             binding: 0,
             visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
             ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: dynamic,
+                ty,
+                has_dynamic_offset: false,
                 min_binding_size: NonZeroU64::new(size as u64),
             },
             count: None,
@@ -61,7 +61,7 @@ impl Layouts {
             frame: device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("frame"),
                 entries: &[
-                    uniform(false, size_of::<FrameUniforms>()),
+                    buffer(wgpu::BufferBindingType::Uniform, size_of::<FrameUniforms>()),
                     sampler_entry(1),
                     sampler_entry(2),
                     texture_entry(3, FILTERABLE),
@@ -70,7 +70,10 @@ impl Layouts {
             }),
             object: device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("object"),
-                entries: &[uniform(true, size_of::<ObjectUniforms>())],
+                entries: &[buffer(
+                    wgpu::BufferBindingType::Storage { read_only: true },
+                    size_of::<ObjectUniforms>(),
+                )],
             }),
             texture: device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("texture"),
@@ -130,7 +133,6 @@ pub(crate) struct Bindings {
     frame_buffer: wgpu::Buffer,
     pub frame: wgpu::BindGroup,
     object_buffer: wgpu::Buffer,
-    object_stride: u64,
     object_capacity: usize,
     pub object: wgpu::BindGroup,
     pub brush: wgpu::BindGroup,
@@ -212,9 +214,7 @@ impl Bindings {
                 },
             ],
         });
-        let align = device.limits().min_uniform_buffer_offset_alignment as u64;
-        let object_stride = (size_of::<ObjectUniforms>() as u64).div_ceil(align) * align;
-        let (object_buffer, object) = object_group(device, layouts, object_stride, 1);
+        let (object_buffer, object) = object_group(device, layouts, 1);
         let brush = textures::upload(device, queue, "ink brush", &texels.brush, true);
         let patterns = std::array::from_fn(|i| {
             let name = BuiltinPattern::ALL[i].name();
@@ -236,7 +236,6 @@ impl Bindings {
             frame_buffer,
             frame,
             object_buffer,
-            object_stride,
             object_capacity: 1,
             object,
             brush: texture_group(device, layouts, "ink brush", &brush),
@@ -260,24 +259,13 @@ impl Bindings {
     ) {
         if objects.len() > self.object_capacity {
             let capacity = objects.len().next_power_of_two();
-            (self.object_buffer, self.object) =
-                object_group(device, layouts, self.object_stride, capacity);
+            (self.object_buffer, self.object) = object_group(device, layouts, capacity);
             self.object_capacity = capacity;
         }
         if objects.is_empty() {
             return;
         }
-        let stride = self.object_stride as usize;
-        let mut bytes = vec![0u8; stride * objects.len()];
-        for (slot, o) in bytes.chunks_mut(stride).zip(objects) {
-            slot[..size_of::<ObjectUniforms>()].copy_from_slice(bytemuck::bytes_of(o));
-        }
-        queue.write_buffer(&self.object_buffer, 0, &bytes);
-    }
-
-    /// The dynamic offset of object `index`'s uniform slot.
-    pub fn object_offset(&self, index: usize) -> u32 {
-        (index as u64 * self.object_stride) as u32
+        queue.write_buffer(&self.object_buffer, 0, bytemuck::cast_slice(objects));
     }
 
     pub fn pattern(&self, p: BuiltinPattern) -> &wgpu::BindGroup {
@@ -346,13 +334,12 @@ impl Bindings {
 fn object_group(
     device: &wgpu::Device,
     layouts: &Layouts,
-    stride: u64,
     capacity: usize,
 ) -> (wgpu::Buffer, wgpu::BindGroup) {
     let buffer = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("object uniforms"),
-        size: stride * capacity as u64,
-        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        size: (size_of::<ObjectUniforms>() * capacity) as u64,
+        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
     let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -360,11 +347,7 @@ fn object_group(
         layout: &layouts.object,
         entries: &[wgpu::BindGroupEntry {
             binding: 0,
-            resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                buffer: &buffer,
-                offset: 0,
-                size: NonZeroU64::new(size_of::<ObjectUniforms>() as u64),
-            }),
+            resource: buffer.as_entire_binding(),
         }],
     });
     (buffer, group)

@@ -66,12 +66,12 @@ impl DebugIdsPass {
         pass: &mut wgpu::RenderPass<'_>,
         format: wgpu::TextureFormat,
         frame: &wgpu::BindGroup,
-        object: (&wgpu::BindGroup, u32),
+        objects: &wgpu::BindGroup,
         ids: &wgpu::BindGroup,
     ) {
         pass.set_pipeline(&self.pipelines.get(device, PipelineKey::plain(format)));
         pass.set_bind_group(0, frame, &[]);
-        pass.set_bind_group(1, object.0, &[object.1]);
+        pass.set_bind_group(1, objects, &[]);
         pass.set_bind_group(2, ids, &[]);
         pass.draw(0..3, 0..1);
     }

@@ -17,7 +17,7 @@ pub(crate) struct FrameUniforms {
     pub _pad: [u32; 3],
 }
 
-/// Per-object values, bind group 1 at a dynamic offset.
+/// Per-object values: bind group 1 holds an array of them, one per scene object.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
 pub(crate) struct ObjectUniforms {
@@ -42,13 +42,14 @@ pub(crate) struct ObjectUniforms {
     pub _pad: [u32; 2],
 }
 
-/// One end of an important edge for the reference pass: its position in object space and the
-/// edge's global id.
+/// One end of an important edge for the reference pass: its position in object space, the
+/// edge's global id and the index of its object.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
 pub(crate) struct EdgeVertex {
     pub position: [f32; 3],
     pub id: u32,
+    pub object: u32,
 }
 
 /// WGSL struct name → size of the Rust struct.

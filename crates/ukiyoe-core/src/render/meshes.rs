@@ -2,6 +2,7 @@
 //! frames, keyed by [`Mesh::id`]. A copy is dropped once its mesh is dropped.
 
 use std::collections::HashMap;
+use std::ops::Range;
 use std::sync::{Arc, Weak};
 
 use wgpu::util::DeviceExt;
@@ -23,11 +24,12 @@ pub(crate) struct GpuMesh {
 }
 
 impl GpuMesh {
-    /// Draws all the triangles once, positions in vertex buffer slot 0.
-    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
+    /// Draws all the triangles once for each object of `objects` (the instance index is the
+    /// object's), positions in vertex buffer slot 0.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, objects: Range<u32>) {
         pass.set_vertex_buffer(0, self.positions.slice(..));
         pass.set_index_buffer(self.triangles.slice(..), wgpu::IndexFormat::Uint32);
-        pass.draw_indexed(0..self.index_count, 0, 0..1);
+        pass.draw_indexed(0..self.index_count, 0, objects);
     }
 }
 

@@ -7,6 +7,7 @@
 //! their target textures; each pass's file fills in only what makes it different.
 
 use std::collections::HashMap;
+use std::ops::Range;
 
 use crate::error::Result;
 use crate::scene::{Object, Scene};
@@ -235,5 +236,26 @@ impl<'a> SceneDraw<'a> {
             let object = scene.objects.get(index)?;
             Some((index, object, meshes.get(&object.mesh)?))
         })
+    }
+
+    /// The objects in order, in runs of consecutive indices that share a GPU mesh and the key
+    /// `key` gives (what else the pass binds per object): each run is one instanced draw.
+    pub fn runs<K: PartialEq>(
+        &self,
+        key: impl Fn(&'a Object, &'a GpuMesh) -> K,
+    ) -> Vec<(K, &'a GpuMesh, Range<u32>)> {
+        let mut runs: Vec<(K, &'a GpuMesh, Range<u32>)> = Vec::new();
+        for (index, object, mesh) in self.objects() {
+            let (k, index) = (key(object, mesh), index as u32);
+            match runs.last_mut() {
+                Some((last, m, range))
+                    if range.end == index && std::ptr::eq(*m, mesh) && *last == k =>
+                {
+                    range.end += 1;
+                }
+                _ => runs.push((k, mesh, index..index + 1)),
+            }
+        }
+        runs
     }
 }

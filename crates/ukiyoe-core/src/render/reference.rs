@@ -10,7 +10,7 @@ use super::context::RenderContext;
 use super::gpu_data::EdgeVertex;
 use super::meshes::{MeshCache, POSITION_LAYOUT};
 use super::pipelines::{
-    begin_pass, build_pipeline, target, target_texture, triangles, Cull, PipelineParts,
+    begin_pass, build_pipeline, target, target_texture, triangles, Cull, PipelineParts, SceneDraw,
 };
 use super::readback::Readback;
 use crate::error::Result;
@@ -26,7 +26,7 @@ const CULLS: [Cull; 3] = [None, Some(wgpu::Face::Back), Some(wgpu::Face::Front)]
 const EDGE_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
     array_stride: size_of::<EdgeVertex>() as u64,
     step_mode: wgpu::VertexStepMode::Vertex,
-    attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Uint32],
+    attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Uint32, 2 => Uint32],
 };
 
 /// The id and depth targets at the reference size.
@@ -37,13 +37,6 @@ struct Targets {
     depth_view: wgpu::TextureView,
 }
 
-/// A range of edge vertices drawn with one object's uniforms.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-struct EdgeRange {
-    object: usize,
-    vertices: (u32, u32),
-}
-
 #[derive(Debug)]
 pub(crate) struct ReferencePass {
     /// One per entry of [`CULLS`].
@@ -51,9 +44,8 @@ pub(crate) struct ReferencePass {
     edge_pipeline: wgpu::RenderPipeline,
     targets: Option<Targets>,
     edges: Option<wgpu::Buffer>,
-    /// Edge vertices and per-object ranges of the current frame.
+    /// Edge vertices of the current frame, all objects' in one draw.
     records: Vec<EdgeVertex>,
-    ranges: Vec<EdgeRange>,
     readback: Readback,
 }
 
@@ -142,7 +134,6 @@ impl ReferencePass {
             targets: None,
             edges: None,
             records: Vec::new(),
-            ranges: Vec::new(),
             readback: Readback::default(),
         })
     }
@@ -190,7 +181,6 @@ impl ReferencePass {
     /// in object space, with id = id_offset + local edge + 1.
     pub fn prepare(&mut self, context: &RenderContext, scene: &Scene, edges: &[ObjectEdges]) {
         self.records.clear();
-        self.ranges.clear();
         for e in edges {
             let Some(object) = scene.objects.get(e.object as usize) else {
                 continue;
@@ -200,7 +190,6 @@ impl ReferencePass {
             }
             let positions = object.mesh.positions();
             let graph = object.mesh.edges().edges();
-            let start = self.records.len() as u32;
             for &local in &e.important.ids {
                 let Some(edge) = graph.get(local as usize) else {
                     continue;
@@ -209,14 +198,8 @@ impl ReferencePass {
                 self.records.extend(edge.v.map(|v| EdgeVertex {
                     position: positions[v as usize].to_array(),
                     id,
+                    object: e.object,
                 }));
-            }
-            let end = self.records.len() as u32;
-            if end > start {
-                self.ranges.push(EdgeRange {
-                    object: e.object as usize,
-                    vertices: (start, end),
-                });
             }
         }
         context.upload(
@@ -253,14 +236,20 @@ impl ReferencePass {
                 )),
             );
             pass.set_bind_group(0, &bindings.frame, &[]);
-            for (index, object) in scene.objects.iter().enumerate() {
-                let Some(mesh) = meshes.get(&object.mesh).filter(|_| object.visible) else {
-                    continue;
-                };
-                let cull = CULLS.iter().position(|&c| c == mesh.cull).unwrap_or(0);
+            pass.set_bind_group(1, &bindings.object, &[]);
+            let order: Vec<usize> = (0..scene.objects.len())
+                .filter(|&i| scene.objects[i].visible)
+                .collect();
+            let draw = SceneDraw {
+                scene,
+                order: &order,
+                meshes,
+                bindings,
+            };
+            for (cull, mesh, objects) in draw.runs(|_, mesh| mesh.cull) {
+                let cull = CULLS.iter().position(|&c| c == cull).unwrap_or(0);
                 pass.set_pipeline(&self.depth_pipelines[cull]);
-                pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
-                mesh.draw(&mut pass);
+                mesh.draw(&mut pass, objects);
             }
         }
         {
@@ -281,15 +270,9 @@ impl ReferencePass {
             if let Some(edges) = &self.edges {
                 pass.set_pipeline(&self.edge_pipeline);
                 pass.set_bind_group(0, &bindings.frame, &[]);
+                pass.set_bind_group(1, &bindings.object, &[]);
                 pass.set_vertex_buffer(0, edges.slice(..));
-                for range in &self.ranges {
-                    pass.set_bind_group(
-                        1,
-                        &bindings.object,
-                        &[bindings.object_offset(range.object)],
-                    );
-                    pass.draw(range.vertices.0..range.vertices.1, 0..1);
-                }
+                pass.draw(0..self.records.len() as u32, 0..1);
             }
         }
         self.readback.copy(device, encoder, &targets.ids, 4);

@@ -422,7 +422,7 @@ impl Renderer {
                         &mut pass,
                         format,
                         &self.bindings.frame,
-                        (&self.bindings.object, 0),
+                        &self.bindings.object,
                         &group,
                     );
                 }

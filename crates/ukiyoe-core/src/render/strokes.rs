@@ -1,6 +1,8 @@
 //! The stroke pass (`shaders/strokes.wgsl`): the analysis's strips as ribbons in output pixels,
 //! inked with each object's brush and colour, alpha-blended over the colour pass.
 
+use std::mem::offset_of;
+
 use crate::error::Result;
 use crate::scene::Scene;
 use crate::strips::{StripVertex, Strips};
@@ -13,14 +15,60 @@ use super::pipelines::{
 };
 
 /// Keep in sync with `strips::StripVertex` and `StrokeIn` in `shaders/strokes.wgsl`; the
-/// `polyline` and `object` fields are not read by the shader.
+/// `polyline` field is not read by the shader.
 const STRIP_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
     array_stride: size_of::<StripVertex>() as u64,
     step_mode: wgpu::VertexStepMode::Vertex,
-    attributes: &wgpu::vertex_attr_array![
-        0 => Float32x2, 1 => Float32, 2 => Float32, 3 => Float32, 4 => Float32, 5 => Float32
+    attributes: &[
+        attribute(
+            0,
+            wgpu::VertexFormat::Float32x2,
+            offset_of!(StripVertex, position),
+        ),
+        attribute(
+            1,
+            wgpu::VertexFormat::Float32,
+            offset_of!(StripVertex, along_px),
+        ),
+        attribute(
+            2,
+            wgpu::VertexFormat::Float32,
+            offset_of!(StripVertex, across),
+        ),
+        attribute(
+            3,
+            wgpu::VertexFormat::Float32,
+            offset_of!(StripVertex, length_px),
+        ),
+        attribute(
+            4,
+            wgpu::VertexFormat::Float32,
+            offset_of!(StripVertex, width_px),
+        ),
+        attribute(
+            5,
+            wgpu::VertexFormat::Float32,
+            offset_of!(StripVertex, arc_origin_px),
+        ),
+        attribute(
+            6,
+            wgpu::VertexFormat::Uint32,
+            offset_of!(StripVertex, object),
+        ),
     ],
 };
+
+const fn attribute(
+    shader_location: u32,
+    format: wgpu::VertexFormat,
+    offset: usize,
+) -> wgpu::VertexAttribute {
+    wgpu::VertexAttribute {
+        format,
+        offset: offset as u64,
+        shader_location,
+    }
+}
 
 /// A range of the sorted index buffer drawn with one object's ink and brush.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -151,6 +199,10 @@ impl StrokePass {
         pass.set_bind_group(0, &bindings.frame, &[]);
         pass.set_vertex_buffer(0, vertices.slice(..));
         pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+        pass.set_bind_group(1, &bindings.object, &[]);
+        // Objects' ranges follow each other in the index buffer: those with the same brush are
+        // one draw (each vertex carries its object's index for the ink).
+        let mut runs: Vec<(&wgpu::BindGroup, u32, (u32, u32))> = Vec::new();
         for range in &self.ranges {
             let (brush, variant) = match &scene.objects[range.object].lines.brush {
                 Brush::Image(image) => match bindings.user_image(image) {
@@ -159,14 +211,23 @@ impl StrokePass {
                 },
                 Brush::Ink => (&bindings.brush, INK_BRUSH),
             };
+            match runs.last_mut() {
+                Some((b, v, indices))
+                    if *b == brush && *v == variant && indices.1 == range.indices.0 =>
+                {
+                    indices.1 = range.indices.1;
+                }
+                _ => runs.push((brush, variant, range.indices)),
+            }
+        }
+        for (brush, variant, indices) in runs {
             let key = PipelineKey {
                 variant,
                 ..PipelineKey::plain(format)
             };
             pass.set_pipeline(&self.pipelines.get(device, key));
-            pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(range.object)]);
             pass.set_bind_group(2, brush, &[]);
-            pass.draw_indexed(range.indices.0..range.indices.1, 0, 0..1);
+            pass.draw_indexed(indices.0..indices.1, 0, 0..1);
         }
     }
 }

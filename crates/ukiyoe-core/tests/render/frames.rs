@@ -1,5 +1,5 @@
 //! Whole frames: the same frame twice, the reference depth reused, meshes cached on the GPU,
-//! and the plain shaded render.
+//! objects sharing a mesh, and the plain shaded render.
 
 use std::collections::BTreeSet;
 use std::sync::Arc;
@@ -8,6 +8,7 @@ use glam::{Mat4, Vec3};
 use ukiyoe_core::frame::RenderOptions;
 use ukiyoe_core::render::Renderer;
 use ukiyoe_core::scene::Object;
+use ukiyoe_core::style::{BuiltinPattern, Fill, PatternSource};
 
 use crate::common::{
     boxes, context, fit, model, no_paper, options, renderer, renderer_with, scene_of, H, W,
@@ -106,4 +107,42 @@ fn plain_render_shades_the_mesh_over_the_background() {
         .collect();
     // Several faces at several angles give several shades.
     assert!(lumas.len() >= 6, "{lumas:?}");
+}
+
+/// Objects sharing a mesh are drawn by one instanced draw a pass, each with its own transform,
+/// colour, fill and ink: the print is exactly the one of the same objects with a mesh each
+/// (a draw each), and objects styled alike next to others styled otherwise split the runs.
+#[test]
+fn objects_sharing_a_mesh_draw_as_objects_with_their_own_meshes() {
+    let Some(mut r) = renderer() else { return };
+    let shared = sphere(12, 24);
+    let row = |mesh_of: &dyn Fn() -> Arc<ukiyoe_core::mesh::Mesh>| {
+        let objects = (0..6)
+            .map(|i| {
+                let mut o = Object::new(mesh_of());
+                o.transform = Mat4::from_translation(Vec3::new(i as f32 * 1.1 - 2.75, 0.0, 0.0))
+                    * Mat4::from_scale(Vec3::splat(0.5));
+                o.colour.colour = [0.1 + 0.15 * i as f32, 0.3, 0.5];
+                o.lines.ink = [0.05 * i as f32, 0.0, 0.1];
+                if i >= 4 {
+                    o.colour.fill = Fill::Pattern {
+                        source: PatternSource::Builtin(BuiltinPattern::ALL[0]),
+                        ink: [0.6, 0.1, 0.1],
+                        scale: 1.0,
+                    };
+                }
+                o
+            })
+            .collect();
+        scene_of(objects)
+    };
+    let instanced = row(&|| Arc::clone(&shared));
+    let separate = row(&|| sphere(12, 24));
+    let camera = fit(&instanced, 20.0, 15.0);
+    let a = r.render_frame(&instanced, &camera, true).unwrap();
+    let b = r.render_frame(&separate, &camera, true).unwrap();
+    assert_eq!(a.polylines.len(), b.polylines.len());
+    assert!(a.image == b.image, "instanced and separate draws differ");
+    let plain_instanced = r.render_plain(&instanced, &camera).unwrap();
+    assert!(plain_instanced == r.render_plain(&separate, &camera).unwrap());
 }
