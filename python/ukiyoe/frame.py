@@ -42,8 +42,15 @@ def stroke_kind(edge_kinds: np.ndarray) -> str | None:
     the two together)."""
     if len(edge_kinds) == 0:
         return None
-    counts = {k: int(np.count_nonzero(edge_kinds & _KIND_FLAGS[k])) for k in KINDS}
-    return max(KINDS, key=lambda k: counts[k])
+    # Edges per flag combination, then per kind: two array calls however many edges.
+    counts = np.bincount(np.asarray(edge_kinds, dtype=np.uint8) & 7, minlength=8) @ _COMBINATIONS
+    return KINDS[int(np.argmax(counts))]
+
+
+_COMBINATIONS = np.array(
+    [[bool(c & _KIND_FLAGS[k]) for k in KINDS] for c in range(8)], dtype=np.int64
+)
+"""Row c: which kinds (in :data:`KINDS` order) the flag combination c holds."""
 
 
 @dataclass(frozen=True, eq=False)

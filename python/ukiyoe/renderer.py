@@ -13,7 +13,7 @@ from .camera import Camera
 from .errors import _type_error
 from .frame import Frame, Stroke, stroke_kind
 from .scene import Scene, _native_view, _readonly
-from .styles import PAPER_COLOUR, RGB, ColourLike, rgb
+from .styles import PAPER_COLOUR, RGB, ColourLike, LineStyle, rgb
 
 __all__ = ["Renderer", "AdapterInfo", "list_adapters", "PAPER_COLOUR"]
 
@@ -230,8 +230,7 @@ def strokes_from(
         lines = scene.objects[obj].lines
         # The style stored its ink as RGB when it was made.
         ink = cast(RGB, lines.ink)
-        kind = stroke_kind(kinds)
-        scale = 1.0 if kind is None else getattr(lines, f"{kind}_width_scale")
+        scale = _width_scale(lines, kinds)
         strokes.append(
             Stroke(
                 obj,
@@ -246,6 +245,16 @@ def strokes_from(
             )
         )
     return tuple(strokes)
+
+
+def _width_scale(lines: LineStyle, kinds: np.ndarray) -> float:
+    """The width scale of a stroke of edges of ``kinds`` (the kind is only looked for when the
+    style scales some kind)."""
+    scales = (lines.silhouette_width_scale, lines.boundary_width_scale, lines.crease_width_scale)
+    if all(s == 1.0 for s in scales):
+        return 1.0
+    kind = stroke_kind(kinds)
+    return 1.0 if kind is None else float(getattr(lines, f"{kind}_width_scale"))
 
 
 def _options(

@@ -157,7 +157,7 @@ def _shifted(origin: np.ndarray) -> np.ndarray:
 
 def _matrix_rows(transform: np.ndarray) -> tuple[float, ...]:
     """A checked 4x4 transform (see :func:`_transform`) as 16 row-major floats."""
-    return tuple(float(v) for v in transform.ravel())
+    return tuple(transform.ravel().tolist())
 
 
 def _readonly(array: np.ndarray) -> np.ndarray:
@@ -523,7 +523,10 @@ class SceneObject:
         transform composed in float64 relative to the frame's origin, so the core's f32 matrix
         holds only what is near (the mesh's own offset and the object's place cancel the
         origin)."""
-        placed = _shifted(-origin) @ self.transform @ _shifted(self.mesh._offset)
+        if origin.any() or self.mesh._offset.any():
+            placed = _shifted(-origin) @ self.transform @ _shifted(self.mesh._offset)
+        else:
+            placed = self.transform
         return (self, _matrix_rows(placed))
 
     def __repr__(self) -> str:
