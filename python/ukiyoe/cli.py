@@ -11,6 +11,7 @@
     ukiyoe bench [MODEL ...] [--size 1280x720] [--frames 30]
     ukiyoe bench --coherence [MODEL ...] [--frames 36] [--steps 0.25,2] [--motions orbit,turn,dolly]
     ukiyoe bench --tessellation
+    ukiyoe bench --scaling [--frames 10] [--plots DIR]
     ukiyoe bench --soak [--frames 10000] [--size 320x180]
     ukiyoe info
 
@@ -220,6 +221,14 @@ def _parser() -> argparse.ArgumentParser:
         help="strokes and ink of an icosphere's outline from 20k to 1.3M triangles",
     )
     kind.add_argument(
+        "--scaling",
+        action="store_true",
+        help="frame cost against triangles, resolution, reference scale and objects",
+    )
+    bench.add_argument(
+        "--plots", type=Path, help="with --scaling: write a PNG per series here (matplotlib)"
+    )
+    kind.add_argument(
         "--soak",
         action="store_true",
         help="render --frames (10000) frames at --size, printing resident memory every 1000",
@@ -368,7 +377,9 @@ def _check_turntable(args: argparse.Namespace) -> None:
 def _check_bench(args: argparse.Namespace) -> None:
     from .coherence import MOTIONS
 
-    if args.tessellation:
+    if args.plots is not None and not args.scaling:
+        raise _UsageError("argument --plots: only with --scaling")
+    if args.tessellation or args.scaling:
         return
     least = 2 if args.coherence else 1
     if args.frames is not None and args.frames < least:
@@ -573,6 +584,15 @@ def _bench(args: argparse.Namespace) -> int:
         from .coherence import format_tessellation, run_tessellation
 
         print(format_tessellation(run_tessellation()))
+        return 0
+    if args.scaling:
+        from .scaling import format_scaling, plot_scaling, run_scaling
+
+        points = run_scaling(frames=args.frames if args.frames is not None else 10)
+        print(format_scaling(points))
+        if args.plots is not None:
+            for path in plot_scaling(points, args.plots):
+                print(f"wrote {path}")
         return 0
     if args.soak:
         from .bench import format_soak, run_soak
