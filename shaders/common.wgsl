@@ -29,7 +29,11 @@ struct ObjectUniforms {
     colour: vec4<f32>,
     shade: vec4<f32>,
     pattern_ink: vec4<f32>,
+    // Stroke inks: the style's, then by the stroke's kind (KIND_* in strokes.wgsl).
     line_ink: vec4<f32>,
+    silhouette_ink: vec4<f32>,
+    boundary_ink: vec4<f32>,
+    crease_ink: vec4<f32>,
     // xyz: world centre, w: world radius.
     centre: vec4<f32>,
     // xyz: eq. 10's sum over the lights of d̂ s / |d|², d from the centre to the light, so

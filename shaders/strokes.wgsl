@@ -17,6 +17,20 @@ const LIGHT_PRESSURE_WIDTH: f32 = 0.7;
 const TAPER_WIDTHS: f32 = 5.0;
 const TAPER_FRACTION: f32 = 0.35;
 
+// Kinds of line (important::kind bits), as the strips stage gives each stroke its own.
+const KIND_BOUNDARY: u32 = 1u;
+const KIND_CREASE: u32 = 2u;
+const KIND_SILHOUETTE: u32 = 4u;
+
+fn stroke_ink(object: u32, kind: u32) -> vec4<f32> {
+    switch kind {
+        case KIND_SILHOUETTE: { return objects[object].silhouette_ink; }
+        case KIND_BOUNDARY: { return objects[object].boundary_ink; }
+        case KIND_CREASE: { return objects[object].crease_ink; }
+        default: { return objects[object].line_ink; }
+    }
+}
+
 struct StrokeIn {
     @location(0) position: vec2<f32>,
     @location(1) along_px: f32,
@@ -25,6 +39,7 @@ struct StrokeIn {
     @location(4) width_px: f32,
     @location(5) arc_origin_px: f32,
     @location(6) object: u32,
+    @location(7) kind: u32,
 }
 
 struct StrokeOut {
@@ -37,6 +52,7 @@ struct StrokeOut {
     // stays where it was on the model when the stroke grows or shrinks at its ends.
     @location(4) brush_px: f32,
     @location(5) @interpolate(flat) object: u32,
+    @location(6) @interpolate(flat) kind: u32,
 }
 
 @vertex
@@ -49,6 +65,7 @@ fn vs_stroke(in: StrokeIn) -> StrokeOut {
     out.width_px = in.width_px;
     out.brush_px = in.arc_origin_px + in.along_px;
     out.object = in.object;
+    out.kind = in.kind;
     return out;
 }
 
@@ -78,6 +95,6 @@ fn fs_stroke(in: StrokeOut) -> @location(0) vec4<f32> {
         let body = clamp((1.0 - abs(in.across)) / edge + 0.5, 0.0, 1.0);
         coverage = body * image.a;
     }
-    let line_ink = objects[in.object].line_ink;
+    let line_ink = stroke_ink(in.object, in.kind);
     return vec4<f32>(encode_output(line_ink.rgb), coverage * line_ink.a);
 }

@@ -193,6 +193,10 @@ CASES = [
     _case("coherent-str", _renderer(coherent="yes"), TypeError, "coherent"),
     # Styles other than the numeric fields below.
     _case("ink-hex", _call(ue.LineStyle, ink="#zzzzzz"), ValueError, "ink"),
+    _case("crease-ink-range", _call(ue.LineStyle, crease_ink=(2, 0, 0)), ValueError, "crease_ink"),
+    _case(
+        "silhouette-ink-type", _call(ue.LineStyle, silhouette_ink=object()), TypeError, "silhouette"
+    ),
     _case("creases-str", _call(ue.LineStyle, creases="yes"), TypeError, "creases"),
     _case("brush-float", _call(ue.LineStyle, brush=np.zeros((4, 4, 4))), TypeError, "brush"),
     _case("motif-int", _call(ue.Pattern, motif=5), TypeError, "motif"),

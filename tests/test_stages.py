@@ -170,6 +170,63 @@ def test_reference_scale_changes_the_analysis_not_the_output(gpu: ue.AdapterInfo
         assert points[:, 0].max() <= SMALL[0] and points[:, 1].max() <= SMALL[1]
 
 
+def test_each_kind_of_stroke_is_drawn_in_its_own_ink(gpu: ue.AdapterInfo) -> None:
+    red, blue = (0.85, 0.1, 0.05), (0.05, 0.1, 0.85)
+    from ukiyoe.coherence import icosphere
+
+    def render(lines: ue.LineStyle) -> tuple[ue.Frame, ue.Scene, ue.Camera]:
+        scene = ue.Scene()
+        pale = {"colour": (0.92, 0.9, 0.86), "noise": ue.Noise(strength=0.0), "lines": lines}
+        scene.add_mesh(cube_arrays(), **pale)  # type: ignore[arg-type]
+        place = np.eye(4)
+        place[:3, 3] = (2.5, 0.0, 0.0)
+        scene.add_mesh(icosphere(2), transform=place, **pale)  # type: ignore[arg-type]
+        renderer = ue.Renderer(640, 360)
+        camera = ue.Camera.fit(scene, 30, 20, renderer.aspect)
+        return renderer.render_frame(scene, camera, keep_ids=True), scene, camera
+
+    frame, scene, camera = render(ue.LineStyle(silhouette_ink=red, crease_ink=blue))
+    assert {"silhouette", "crease"} <= {s.kind for s in frame.strokes}
+    for s in frame.strokes:
+        assert s.ink == {"silhouette": red, "crease": blue}.get(s.kind, ue.LineStyle().ink)
+
+    def inked(frame: ue.Frame, ink: tuple[float, float, float]) -> np.ndarray:
+        """Pixels nearer ``ink`` than the fill and the default ink."""
+        rgb = frame.image[..., :3].astype(np.float64) / 255.0
+        return np.linalg.norm(rgb - np.array(ink), axis=-1) < 0.35
+
+    # Red ink lies along the silhouettes, blue along the creases, and neither without them.
+    for kind, ink in (("silhouette", red), ("crease", blue)):
+        mask = inked(frame, ink)
+        # Every pixel along the kind's strokes, their segments sampled a pixel apart.
+        points = np.concatenate(
+            [
+                a + (b - a) * t[:, None]
+                for s in frame.strokes
+                if s.kind == kind
+                for a, b in zip(s.points[:-1], s.points[1:])
+                for t in [np.linspace(0.0, 1.0, int(np.linalg.norm(b - a)) + 2)]
+            ]
+        )
+        x, y = np.clip(points.astype(int), 0, [639, 359]).T
+        near = np.zeros_like(mask)
+        for dy in range(-3, 4):
+            for dx in range(-3, 4):
+                near[np.clip(y + dy, 0, 359), np.clip(x + dx, 0, 639)] = True
+        assert mask.sum() > 100, kind
+        assert (mask & near).sum() > 0.9 * mask.sum(), kind
+    plain, _, _ = render(ue.LineStyle())
+    assert not inked(plain, red).any() and not inked(plain, blue).any()
+    # The ribbons carry each stroke's kind (a flag bit), which picks its ink in the stroke pass.
+    assert frame.ids is not None
+    strokes = ue.stages.link(scene, camera, frame.ids)
+    ribbons = ue.stages.strips(scene, camera, frame.ids, 640, 360)
+    bits = {"boundary": 1, "crease": 2, "silhouette": 4}
+    for index in np.unique(ribbons.polyline):
+        kinds = ribbons.kind[ribbons.polyline == index]
+        assert (kinds == bits[str(strokes[int(index)].kind)]).all()
+
+
 def test_each_kind_of_stroke_is_as_wide_as_its_style_asks(gpu: ue.AdapterInfo) -> None:
     # The sphere draws silhouettes, the cube creases: both kinds in one scene.
     scene = ue.Scene()

@@ -124,3 +124,12 @@ def test_presets_restyle_every_object() -> None:
     assert ue.Preset.from_name("ink-only") is ue.Preset.INK_ONLY
     assert not ue.Preset.NIGHT.paper and ue.Preset.EDO.paper
     assert isinstance(ue.Preset.INK_ONLY.style(0)[1], ue.Flat)
+
+
+def test_kind_inks_are_colours_or_none() -> None:
+    lines = ue.LineStyle(crease_ink="#0000ff", boundary_ink=[0.5, 0.5, 0.5])
+    assert (lines.crease_ink, lines.boundary_ink, lines.silhouette_ink) == (
+        (0.0, 0.0, 1.0),
+        (0.5, 0.5, 0.5),
+        None,
+    )

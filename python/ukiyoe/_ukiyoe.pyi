@@ -281,7 +281,7 @@ def link(scene: _SceneDesc, camera: _CameraDesc, ids: npt.NDArray[np.uint32]) ->
 def strips(
     scene: _SceneDesc, camera: _CameraDesc, ids: npt.NDArray[np.uint32], width: int, height: int
 ) -> tuple[npt.NDArray[np.uint32], npt.NDArray[np.uint32]]:
-    """The stroke ribbons: ((n, 9) uint32 vertex rows, (t, 3) uint32 triangles)."""
+    """The stroke ribbons: ((n, 10) uint32 vertex rows, (t, 3) uint32 triangles)."""
 
 def analyse(
     scene: _SceneDesc, camera: _CameraDesc, ids: npt.NDArray[np.uint32], width: int, height: int

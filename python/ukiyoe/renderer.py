@@ -228,9 +228,7 @@ def strokes_from(
     strokes = []
     for obj, points, edges, stroke_id, origin, arcs, kinds in polylines:
         lines = scene.objects[obj].lines
-        # The style stored its ink as RGB when it was made.
-        ink = cast(RGB, lines.ink)
-        scale = _width_scale(lines, kinds)
+        ink, scale = _ink_and_width_scale(lines, kinds)
         strokes.append(
             Stroke(
                 obj,
@@ -247,14 +245,21 @@ def strokes_from(
     return tuple(strokes)
 
 
-def _width_scale(lines: LineStyle, kinds: np.ndarray) -> float:
-    """The width scale of a stroke of edges of ``kinds`` (the kind is only looked for when the
-    style scales some kind)."""
+def _ink_and_width_scale(lines: LineStyle, kinds: np.ndarray) -> tuple[RGB, float]:
+    """The ink and width scale of a stroke of edges of ``kinds`` (its kind is only looked for
+    when the style inks or scales some kind apart)."""
+    # The style stored its inks as RGB when it was made.
+    ink = cast(RGB, lines.ink)
     scales = (lines.silhouette_width_scale, lines.boundary_width_scale, lines.crease_width_scale)
-    if all(s == 1.0 for s in scales):
-        return 1.0
+    inks = (lines.silhouette_ink, lines.boundary_ink, lines.crease_ink)
+    if all(s == 1.0 for s in scales) and all(i is None for i in inks):
+        return ink, 1.0
     kind = stroke_kind(kinds)
-    return 1.0 if kind is None else float(getattr(lines, f"{kind}_width_scale"))
+    if kind is None:
+        return ink, 1.0
+    kind_ink = getattr(lines, f"{kind}_ink")
+    scale = float(getattr(lines, f"{kind}_width_scale"))
+    return (ink if kind_ink is None else cast(RGB, kind_ink)), scale
 
 
 def _options(

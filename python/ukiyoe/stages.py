@@ -55,8 +55,9 @@ class RibbonMesh:
     ``positions`` ``(n, 2) float32``; ``along_px`` arc length from the polyline start;
     ``across`` -1 on the left of travel, +1 on the right; ``length_px`` the polyline's length;
     ``width_px`` the stroke width; ``arc_origin_px`` the brush coordinate where ``along_px``
-    is 0; ``polyline`` and ``object`` ``(n,) uint32`` owners;
-    ``triangles`` ``(t, 3) uint32`` indices into the vertices.
+    is 0; ``polyline`` and ``object`` ``(n,) uint32`` owners; ``kind`` ``(n,) uint32`` the
+    polyline's kind of line as one flag bit (boundary 1, crease 2, silhouette 4; 0 for none),
+    which picks its ink and width; ``triangles`` ``(t, 3) uint32`` indices into the vertices.
     """
 
     positions: np.ndarray
@@ -67,6 +68,7 @@ class RibbonMesh:
     arc_origin_px: np.ndarray
     polyline: np.ndarray
     object: np.ndarray
+    kind: np.ndarray
     triangles: np.ndarray
 
 
@@ -132,6 +134,7 @@ def strips(scene: Scene, camera: Camera, ids: Any, width: int, height: int) -> R
         arc_origin_px=_readonly(floats[:, 6].copy()),
         polyline=_readonly(vertices[:, 7].copy()),
         object=_readonly(vertices[:, 8].copy()),
+        kind=_readonly(vertices[:, 9].copy()),
         triangles=_readonly(triangles),
     )
 

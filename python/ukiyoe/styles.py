@@ -301,6 +301,8 @@ class LineStyle:
     - ``silhouette_width_scale``, ``boundary_width_scale``, ``crease_width_scale``: factors
       on ``stroke_width_px`` for strokes of each kind (:attr:`Stroke.kind`), [0, 16]; e.g.
       1.3 for silhouettes makes the contour heavier than the folds, as in prints.
+    - ``silhouette_ink``, ``boundary_ink``, ``crease_ink``: the ink of strokes of each kind,
+      None for ``ink``; e.g. a grey ``crease_ink`` keeps the folds quieter than the contour.
     """
 
     ink: ColourLike = (0.08, 0.07, 0.07)
@@ -320,10 +322,16 @@ class LineStyle:
     silhouette_width_scale: float = 1.0
     boundary_width_scale: float = 1.0
     crease_width_scale: float = 1.0
+    silhouette_ink: ColourLike | None = None
+    boundary_ink: ColourLike | None = None
+    crease_ink: ColourLike | None = None
 
     def __post_init__(self) -> None:
         ink = rgb(self.ink, "ink")
         _set(self, "ink", ink)
+        for name in ("silhouette_ink", "boundary_ink", "crease_ink"):
+            if getattr(self, name) is not None:
+                _set(self, name, rgb(getattr(self, name), name))
         for name in (
             "stroke_width_px",
             "silhouette_width_scale",

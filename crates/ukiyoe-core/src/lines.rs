@@ -533,7 +533,8 @@ mod tests {
         assert_eq!(visible.len(), 8);
         let traced = trace_visible(&scene, &camera, &edges, &ids, &visible);
         assert_eq!(traced.ids(), visible.ids());
-        let linked = link_traced(&scene, &camera, &edges, &traced, &visible, ids.grid(), None);
+        let mut linked = link_traced(&scene, &camera, &edges, &traced, &visible, ids.grid(), None);
+        assign_edge_kinds(&mut linked, &edges);
         let scaled = scale_polylines(&linked, ids.grid(), OUTPUT);
         let art = analyse(
             &scene,

@@ -28,6 +28,9 @@ pub struct StripVertex {
     pub polyline: u32,
     /// Index of the object in the scene.
     pub object: u32,
+    /// The polyline's kind of line ([`dominant_kind`] of its edges; 0 for none), for its
+    /// ink and width.
+    pub kind: u32,
 }
 
 /// Ribbons of all polylines: a triangle list, two triangles per polyline segment.
@@ -96,7 +99,8 @@ pub fn build_strips(
         let Some(p) = params.get(polyline.object as usize) else {
             continue;
         };
-        let width = p.width_px * p.kind_widths.of(dominant_kind(&polyline.edge_kinds));
+        let kind = dominant_kind(&polyline.edge_kinds);
+        let width = p.width_px * p.kind_widths.of(kind);
         let width = if width.is_finite() {
             width.max(0.0)
         } else {
@@ -139,6 +143,7 @@ pub fn build_strips(
                     arc_origin_px,
                     polyline: index as u32,
                     object: polyline.object,
+                    kind: u32::from(kind),
                 });
             }
         }
@@ -338,7 +343,7 @@ mod tests {
 
     #[test]
     fn vertex_layout_is_tight_and_pod() {
-        assert_eq!(std::mem::size_of::<StripVertex>(), 36);
+        assert_eq!(std::mem::size_of::<StripVertex>(), 40);
         let strips = build_strips(
             &[polyline(0, &[(0., 0.), (10., 0.)])],
             GRID,
@@ -346,7 +351,7 @@ mod tests {
             &[params(2., 0., 3.)],
         );
         let bytes: &[u8] = bytemuck::cast_slice(&strips.vertices);
-        assert_eq!(bytes.len(), 4 * 36);
+        assert_eq!(bytes.len(), 4 * 40);
     }
 
     #[test]
@@ -568,7 +573,7 @@ mod tests {
     }
 
     #[test]
-    fn a_stroke_is_as_wide_as_its_kind_asks() {
+    fn a_stroke_is_as_wide_as_its_kind_asks_and_carries_its_kind() {
         use crate::important::kind;
 
         let grid = PixelGrid {
@@ -586,14 +591,17 @@ mod tests {
             kind_widths: widths,
             ..params(3.0, 0.0, 3.0)
         };
-        for (flags, width) in [
-            (vec![kind::SILHOUETTE, kind::CREASE], 6.0),
-            (vec![kind::CREASE, kind::CREASE], 1.5),
-            (vec![], 3.0),
+        for (flags, width, dominant) in [
+            (vec![kind::SILHOUETTE, kind::CREASE], 6.0, kind::SILHOUETTE),
+            (vec![kind::CREASE, kind::CREASE], 1.5, kind::CREASE),
+            (vec![], 3.0, 0),
         ] {
             line.edge_kinds = flags;
             let strips = build_strips(std::slice::from_ref(&line), grid, grid, &[p]);
-            assert!(strips.vertices.iter().all(|v| v.width_px == width));
+            assert!(strips
+                .vertices
+                .iter()
+                .all(|v| v.width_px == width && v.kind == u32::from(dominant)));
         }
     }
 }

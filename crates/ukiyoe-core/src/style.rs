@@ -217,11 +217,21 @@ pub enum Brush {
     Image(Image),
 }
 
+/// Inks of strokes by their kind of line, each `None` for the style's own ink.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct KindInks {
+    pub silhouette: Option<Rgb>,
+    pub boundary: Option<Rgb>,
+    pub crease: Option<Rgb>,
+}
+
 /// An object's keyblock: line parameters, ink colour and brush.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LineStyle {
     pub params: LineParams,
     pub ink: Rgb,
+    /// Other inks for strokes of some kinds (by [`crate::important::dominant_kind`]).
+    pub kind_inks: KindInks,
     pub brush: Brush,
     /// False draws no lines for this object.
     pub enabled: bool,
@@ -232,6 +242,7 @@ impl Default for LineStyle {
         Self {
             params: LineParams::default(),
             ink: [0.08, 0.07, 0.07],
+            kind_inks: KindInks::default(),
             brush: Brush::Ink,
             enabled: true,
         }
@@ -239,9 +250,55 @@ impl Default for LineStyle {
 }
 
 impl LineStyle {
-    /// Checks parameters and colour.
+    /// Checks parameters and colours.
     pub fn validate(&self) -> Result<()> {
         self.params.validate()?;
-        check_rgb("ink", self.ink)
+        check_rgb("ink", self.ink)?;
+        let inks = &self.kind_inks;
+        for (name, ink) in [
+            ("silhouette_ink", inks.silhouette),
+            ("boundary_ink", inks.boundary),
+            ("crease_ink", inks.crease),
+        ] {
+            if let Some(ink) = ink {
+                check_rgb(name, ink)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The ink of a stroke of kind `kind` (a [`crate::important::kind`] bit; the style's ink
+    /// for none).
+    pub fn ink_of(&self, kind: u8) -> Rgb {
+        use crate::important::kind::{BOUNDARY, CREASE, SILHOUETTE};
+        let inks = &self.kind_inks;
+        match kind {
+            SILHOUETTE => inks.silhouette,
+            BOUNDARY => inks.boundary,
+            CREASE => inks.crease,
+            _ => None,
+        }
+        .unwrap_or(self.ink)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::important::kind;
+
+    #[test]
+    fn a_kind_without_its_own_ink_takes_the_style_ink() {
+        let mut style = LineStyle {
+            ink: [0.1, 0.1, 0.1],
+            ..LineStyle::default()
+        };
+        style.kind_inks.crease = Some([0.0, 0.0, 1.0]);
+        assert_eq!(style.ink_of(kind::CREASE), [0.0, 0.0, 1.0]);
+        assert_eq!(style.ink_of(kind::SILHOUETTE), style.ink);
+        assert_eq!(style.ink_of(0), style.ink);
+        style.kind_inks.silhouette = Some([1.5, 0.0, 0.0]);
+        let error = style.validate().unwrap_err().to_string();
+        assert!(error.contains("silhouette_ink"), "{error}");
     }
 }

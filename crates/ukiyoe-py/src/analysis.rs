@@ -27,9 +27,9 @@ type EdgesOut<'py> = (
 /// end touches its edge end (s, 2) bool).
 type TracedOut<'py> = (u32, Bound<'py, PyArray3<f32>>, Bound<'py, PyArray2<bool>>);
 
-/// Ribbons: (vertices (n, 9) uint32, triangles (t, 3) uint32). A vertex row is the core's
+/// Ribbons: (vertices (n, 10) uint32, triangles (t, 3) uint32). A vertex row is the core's
 /// `StripVertex` as it goes to the GPU: x, y, along_px, across, length_px, width_px,
-/// arc_origin_px as float32 bits, then polyline and object.
+/// arc_origin_px as float32 bits, then polyline, object and kind.
 type StripsOut<'py> = (Bound<'py, PyArray2<u32>>, Bound<'py, PyArray2<u32>>);
 
 fn core_inputs(scene: SceneDesc<'_>, camera: CameraDesc) -> PyResult<(Scene, Camera)> {
@@ -147,7 +147,7 @@ pub fn strips<'py>(
     })?;
     let words: &[u32] = bytemuck::cast_slice(&strips.vertices);
     Ok((
-        rows_array::<u32, 9>(py, words)?,
+        rows_array::<u32, 10>(py, words)?,
         rows_array::<u32, 3>(py, &strips.indices)?,
     ))
 }

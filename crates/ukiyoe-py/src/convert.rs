@@ -11,7 +11,8 @@ use ukiyoe_core::link::Polyline;
 use ukiyoe_core::params::{EdgeKindSwitches, KindWidths, LineParams};
 use ukiyoe_core::scene::{Light, Object, Scene};
 use ukiyoe_core::style::{
-    Brush, BuiltinPattern, ColourStyle, Fill, Image, LineStyle, Noise, PatternSource, Rgb, Shading,
+    Brush, BuiltinPattern, ColourStyle, Fill, Image, KindInks, LineStyle, Noise, PatternSource,
+    Rgb, Shading,
 };
 use ukiyoe_core::{Error, Result};
 
@@ -241,6 +242,12 @@ pub struct LineDesc<'py> {
     #[pyo3(attribute)]
     ink: Rgb,
     #[pyo3(attribute)]
+    silhouette_ink: Option<Rgb>,
+    #[pyo3(attribute)]
+    boundary_ink: Option<Rgb>,
+    #[pyo3(attribute)]
+    crease_ink: Option<Rgb>,
+    #[pyo3(attribute)]
     brush: Option<TextureDesc<'py>>,
     #[pyo3(attribute)]
     boundaries: bool,
@@ -296,6 +303,11 @@ impl LineDesc<'_> {
                 scale_limit: self.scale_limit,
             },
             ink: self.ink,
+            kind_inks: KindInks {
+                silhouette: self.silhouette_ink,
+                boundary: self.boundary_ink,
+                crease: self.crease_ink,
+            },
             brush: self
                 .brush
                 .map_or(Brush::Ink, |b| Brush::Image(b.into_core())),

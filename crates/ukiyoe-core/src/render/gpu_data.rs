@@ -28,6 +28,9 @@ pub(crate) struct ObjectUniforms {
     pub shade: [f32; 4],
     pub pattern_ink: [f32; 4],
     pub line_ink: [f32; 4],
+    pub silhouette_ink: [f32; 4],
+    pub boundary_ink: [f32; 4],
+    pub crease_ink: [f32; 4],
     /// xyz: world centre, w: world radius.
     pub centre: [f32; 4],
     /// xyz: Σ d̂ s / |d|² over the lights (eq. 10), d from the centre to the light.

@@ -3,6 +3,8 @@
 
 use std::mem::offset_of;
 
+use wgpu::VertexFormat::{Float32, Float32x2, Uint32};
+
 use crate::error::Result;
 use crate::scene::Scene;
 use crate::strips::{StripVertex, Strips};
@@ -20,41 +22,14 @@ const STRIP_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout
     array_stride: size_of::<StripVertex>() as u64,
     step_mode: wgpu::VertexStepMode::Vertex,
     attributes: &[
-        attribute(
-            0,
-            wgpu::VertexFormat::Float32x2,
-            offset_of!(StripVertex, position),
-        ),
-        attribute(
-            1,
-            wgpu::VertexFormat::Float32,
-            offset_of!(StripVertex, along_px),
-        ),
-        attribute(
-            2,
-            wgpu::VertexFormat::Float32,
-            offset_of!(StripVertex, across),
-        ),
-        attribute(
-            3,
-            wgpu::VertexFormat::Float32,
-            offset_of!(StripVertex, length_px),
-        ),
-        attribute(
-            4,
-            wgpu::VertexFormat::Float32,
-            offset_of!(StripVertex, width_px),
-        ),
-        attribute(
-            5,
-            wgpu::VertexFormat::Float32,
-            offset_of!(StripVertex, arc_origin_px),
-        ),
-        attribute(
-            6,
-            wgpu::VertexFormat::Uint32,
-            offset_of!(StripVertex, object),
-        ),
+        attribute(0, Float32x2, offset_of!(StripVertex, position)),
+        attribute(1, Float32, offset_of!(StripVertex, along_px)),
+        attribute(2, Float32, offset_of!(StripVertex, across)),
+        attribute(3, Float32, offset_of!(StripVertex, length_px)),
+        attribute(4, Float32, offset_of!(StripVertex, width_px)),
+        attribute(5, Float32, offset_of!(StripVertex, arc_origin_px)),
+        attribute(6, Uint32, offset_of!(StripVertex, object)),
+        attribute(7, Uint32, offset_of!(StripVertex, kind)),
     ],
 };
 

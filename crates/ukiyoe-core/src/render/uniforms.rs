@@ -5,6 +5,7 @@ use glam::{Mat4, Vec2, Vec3};
 
 use crate::camera::{Camera, PixelGrid, Projector};
 use crate::frame::RenderOptions;
+use crate::important::kind;
 use crate::scene::{Light, Object, Scene, MAX_LIGHTS};
 use crate::style::{Fill, Rgb};
 
@@ -201,6 +202,9 @@ pub(crate) fn object_uniforms(
         shade: rgba(style.colour),
         pattern_ink: rgba(style.colour),
         line_ink: rgba(object.lines.ink),
+        silhouette_ink: rgba(object.lines.ink_of(kind::SILHOUETTE)),
+        boundary_ink: rgba(object.lines.ink_of(kind::BOUNDARY)),
+        crease_ink: rgba(object.lines.ink_of(kind::CREASE)),
         centre: object
             .world_centre()
             .extend(object.world_radius())
