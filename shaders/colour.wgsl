@@ -2,6 +2,9 @@
 // texture looked up in screen space relative to the object's projected centre (eq. 6, 7), so the
 // grain follows the object without 3D texture distortion.
 
+// One object a draw, its values at a dynamic offset: on CPU drivers a uniform read costs a
+// fragment less than a storage read or a flat varying (render/colour.rs).
+@group(1) @binding(0) var<uniform> object_data: ObjectUniforms;
 @group(2) @binding(0) var pattern_texture: texture_2d<f32>;
 
 const FILL_FLAT: u32 = 0u;
@@ -28,18 +31,12 @@ struct ColourOut {
     @location(0) sphere_normal: vec3<f32>,
     // Gouraud shading factor of eq. 10.
     @location(1) vertex_light: f32,
-    @location(2) @interpolate(flat) object: u32,
-    // The object's projected centre and its noise and pattern tile sizes, for the texture
-    // lookups: as varyings they reach the quad's helper invocations too, whose storage reads
-    // CPU drivers may leave empty, so the lookups' derivatives (their mip level) hold.
-    @location(3) @interpolate(flat) centre_px: vec2<f32>,
-    @location(4) @interpolate(flat) tiles_px: vec2<f32>,
 }
 
 // eq. 10 summed over the lights and clamped: f = Σ (n̂ · d̂) s / |d|² = n̂ · Σ d̂ s / |d|², the
 // sum being the object's (render/objects.rs).
-fn sphere_light(n: vec3<f32>, light_sum: vec3<f32>) -> f32 {
-    return clamp(dot(n, light_sum), 0.0, 1.0);
+fn sphere_light(n: vec3<f32>) -> f32 {
+    return clamp(dot(n, object_data.light_sum.xyz), 0.0, 1.0);
 }
 
 fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
@@ -51,34 +48,29 @@ fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
 }
 
 @vertex
-fn vs_colour(@location(0) position: vec3<f32>, @builtin(instance_index) object: u32) -> ColourOut {
-    let object_data = objects[object];
+fn vs_colour(@location(0) position: vec3<f32>) -> ColourOut {
     var out: ColourOut;
-    out.object = object;
-    out.centre_px = object_data.centre_px;
-    out.tiles_px = vec2<f32>(object_data.noise_tile_px, object_data.pattern_tile_px);
     out.clip = object_data.clip_from_object * vec4<f32>(position, 1.0);
     let world = (object_data.world_from_object * vec4<f32>(position, 1.0)).xyz;
     out.sphere_normal = safe_normalize(world - object_data.centre.xyz);
     out.vertex_light = 0.0;
     if FILL == FILL_BOKASHI2 && !PHONG {
-        out.vertex_light = sphere_light(out.sphere_normal, object_data.light_sum.xyz);
+        out.vertex_light = sphere_light(out.sphere_normal);
     }
     return out;
 }
 
 @fragment
 fn fs_colour(in: ColourOut) -> @location(0) vec4<f32> {
-    let object_data = objects[in.object];
     let px = in.clip.xy;
-    let from_centre = px - in.centre_px;
-    let noise = textureSample(noise_texture, repeat_sampler, from_centre / in.tiles_px.x).r;
+    let from_centre = px - object_data.centre_px;
+    let noise = textureSample(noise_texture, repeat_sampler, from_centre / object_data.noise_tile_px).r;
 
     let colour = object_data.colour.rgb;
     var base = colour;
     switch FILL {
         case FILL_PATTERN: {
-            let motif = textureSample(pattern_texture, repeat_sampler, from_centre / in.tiles_px.y);
+            let motif = textureSample(pattern_texture, repeat_sampler, from_centre / object_data.pattern_tile_px);
             // Dark, opaque texels of the motif carry the ink.
             let coverage = motif.a * (1.0 - luma(motif.rgb));
             base = mix(colour, object_data.pattern_ink.rgb, coverage);
@@ -91,7 +83,7 @@ fn fs_colour(in: ColourOut) -> @location(0) vec4<f32> {
         case FILL_BOKASHI2: {
             var f = in.vertex_light;
             if PHONG {
-                f = sphere_light(safe_normalize(in.sphere_normal), object_data.light_sum.xyz);
+                f = sphere_light(safe_normalize(in.sphere_normal));
             }
             base = mix(object_data.shade.rgb, colour, f);
         }

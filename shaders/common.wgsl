@@ -57,9 +57,9 @@ struct ObjectUniforms {
 @group(0) @binding(2) var clamp_sampler: sampler;
 @group(0) @binding(3) var noise_texture: texture_2d<f32>;
 @group(0) @binding(4) var paper_texture: texture_2d<f32>;
-// Every object's values, indexed by the draw's instance index (one draw covers a run of
-// objects sharing a mesh and a pipeline; render/pipelines.rs) or a vertex's object index.
-@group(1) @binding(0) var<storage, read> objects: array<ObjectUniforms>;
+// Group 1 holds the objects' values: as a uniform at a dynamic offset, one object a draw, in
+// passes that read them in every fragment (colour, plain), or as a storage array indexed by
+// the instance or a vertex attribute in passes that read them per vertex (reference, strokes).
 
 // Output pixels (y down) to clip space: the inverse of camera::PixelGrid::ndc_to_pixel.
 fn pixel_to_clip(p: vec2<f32>) -> vec4<f32> {

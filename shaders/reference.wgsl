@@ -2,6 +2,10 @@
 // pipeline's depth bias; then every important edge as a line carrying its id into an R32Uint
 // target, depth-tested so hidden parts of edges are not drawn. 0 stays background.
 
+// Every object's values, indexed by the instance (one draw a run of objects sharing a mesh)
+// or by a vertex's object index (all edges, all strokes of a brush in one draw).
+@group(1) @binding(0) var<storage, read> objects: array<ObjectUniforms>;
+
 @vertex
 fn vs_depth(
     @location(0) position: vec3<f32>,

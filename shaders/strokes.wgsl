@@ -2,6 +2,10 @@
 // brush texture along their arc length, alpha-blended over the colour pass. The edge of the
 // ribbon is softened over one pixel using `across`, which runs from -1 to +1 over its width.
 
+// Every object's values, indexed by the instance (one draw a run of objects sharing a mesh)
+// or by a vertex's object index (all edges, all strokes of a brush in one draw).
+@group(1) @binding(0) var<storage, read> objects: array<ObjectUniforms>;
+
 @group(2) @binding(0) var brush_texture: texture_2d<f32>;
 
 // The procedural ink brush (tapers, dry-brush streaks) or a user image; one pipeline each.
@@ -51,8 +55,8 @@ struct StrokeOut {
     // The brush coordinate: arc length from the stroke's carried origin, so the texture
     // stays where it was on the model when the stroke grows or shrinks at its ends.
     @location(4) brush_px: f32,
-    @location(5) @interpolate(flat) object: u32,
-    @location(6) @interpolate(flat) kind: u32,
+    // The stroke's ink, looked up per vertex: a storage read in every fragment costs more.
+    @location(5) @interpolate(flat) ink: vec4<f32>,
 }
 
 @vertex
@@ -64,8 +68,7 @@ fn vs_stroke(in: StrokeIn) -> StrokeOut {
     out.length_px = in.length_px;
     out.width_px = in.width_px;
     out.brush_px = in.arc_origin_px + in.along_px;
-    out.object = in.object;
-    out.kind = in.kind;
+    out.ink = stroke_ink(in.object, in.kind);
     return out;
 }
 
@@ -95,6 +98,5 @@ fn fs_stroke(in: StrokeOut) -> @location(0) vec4<f32> {
         let body = clamp((1.0 - abs(in.across)) / edge + 0.5, 0.0, 1.0);
         coverage = body * image.a;
     }
-    let line_ink = stroke_ink(in.object, in.kind);
-    return vec4<f32>(encode_output(line_ink.rgb), coverage * line_ink.a);
+    return vec4<f32>(encode_output(in.ink.rgb), coverage * in.ink.a);
 }

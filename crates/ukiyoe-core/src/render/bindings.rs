@@ -1,4 +1,4 @@
-//! Bind group layouts shared by every pass (group 0: frame, 1: object, 2: one texture) and the
+//! Bind group layouts shared by every pass (group 0: frame, 1: objects, 2: one texture) and the
 //! long-lived resources bound through them: uniform buffers, samplers, built-in textures and the
 //! cache of user images. Keep the bindings in sync with `shaders/common.wgsl`.
 
@@ -16,7 +16,12 @@ use super::textures::{self, Texels};
 #[derive(Debug)]
 pub(crate) struct Layouts {
     pub frame: wgpu::BindGroupLayout,
+    /// One object's values, a uniform at a dynamic offset: for passes that read them in every
+    /// fragment, one draw an object (on CPU drivers a uniform read is the cheapest there).
     pub object: wgpu::BindGroupLayout,
+    /// Every object's values, a storage array: for passes that read them per vertex, one
+    /// draw many objects.
+    pub objects: wgpu::BindGroupLayout,
     pub texture: wgpu::BindGroupLayout,
     pub id_texture: wgpu::BindGroupLayout,
 }
@@ -47,21 +52,26 @@ const FILTERABLE: wgpu::TextureSampleType = wgpu::TextureSampleType::Float { fil
 
 impl Layouts {
     pub fn new(device: &wgpu::Device) -> Self {
-        let buffer = |ty: wgpu::BufferBindingType, size: usize| wgpu::BindGroupLayoutEntry {
-            binding: 0,
-            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty,
-                has_dynamic_offset: false,
-                min_binding_size: NonZeroU64::new(size as u64),
-            },
-            count: None,
-        };
+        let buffer =
+            |ty: wgpu::BufferBindingType, dynamic: bool, size: usize| wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty,
+                    has_dynamic_offset: dynamic,
+                    min_binding_size: NonZeroU64::new(size as u64),
+                },
+                count: None,
+            };
         Self {
             frame: device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("frame"),
                 entries: &[
-                    buffer(wgpu::BufferBindingType::Uniform, size_of::<FrameUniforms>()),
+                    buffer(
+                        wgpu::BufferBindingType::Uniform,
+                        false,
+                        size_of::<FrameUniforms>(),
+                    ),
                     sampler_entry(1),
                     sampler_entry(2),
                     texture_entry(3, FILTERABLE),
@@ -71,7 +81,16 @@ impl Layouts {
             object: device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("object"),
                 entries: &[buffer(
+                    wgpu::BufferBindingType::Uniform,
+                    true,
+                    size_of::<ObjectUniforms>(),
+                )],
+            }),
+            objects: device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("objects"),
+                entries: &[buffer(
                     wgpu::BufferBindingType::Storage { read_only: true },
+                    false,
                     size_of::<ObjectUniforms>(),
                 )],
             }),
@@ -132,9 +151,11 @@ struct UserTexture {
 pub(crate) struct Bindings {
     frame_buffer: wgpu::Buffer,
     pub frame: wgpu::BindGroup,
-    object_buffer: wgpu::Buffer,
-    object_capacity: usize,
+    objects_gpu: ObjectBuffers,
+    /// Group 1 for one object a draw, at [`Bindings::object_offset`].
     pub object: wgpu::BindGroup,
+    /// Group 1 for many objects a draw.
+    pub objects: wgpu::BindGroup,
     pub brush: wgpu::BindGroup,
     /// In [`BuiltinPattern::ALL`] order.
     pub patterns: [wgpu::BindGroup; 3],
@@ -214,7 +235,9 @@ impl Bindings {
                 },
             ],
         });
-        let (object_buffer, object) = object_group(device, layouts, 1);
+        let align = device.limits().min_uniform_buffer_offset_alignment as u64;
+        let stride = (size_of::<ObjectUniforms>() as u64).div_ceil(align) * align;
+        let (objects_gpu, object, objects) = ObjectBuffers::new(device, layouts, stride, 1);
         let brush = textures::upload(device, queue, "ink brush", &texels.brush, true);
         let patterns = std::array::from_fn(|i| {
             let name = BuiltinPattern::ALL[i].name();
@@ -235,9 +258,9 @@ impl Bindings {
         Self {
             frame_buffer,
             frame,
-            object_buffer,
-            object_capacity: 1,
+            objects_gpu,
             object,
+            objects,
             brush: texture_group(device, layouts, "ink brush", &brush),
             patterns,
             no_pattern: texture_group(device, layouts, "no pattern", &blank),
@@ -249,7 +272,8 @@ impl Bindings {
         queue.write_buffer(&self.frame_buffer, 0, bytemuck::bytes_of(frame));
     }
 
-    /// Writes one uniform slot per object, growing the buffer (and its bind group) as needed.
+    /// Writes every object's values, as uniform slots and as the storage array, growing the
+    /// buffers (and their bind groups) as needed.
     pub fn write_objects(
         &mut self,
         device: &wgpu::Device,
@@ -257,15 +281,28 @@ impl Bindings {
         layouts: &Layouts,
         objects: &[ObjectUniforms],
     ) {
-        if objects.len() > self.object_capacity {
+        let gpu = &self.objects_gpu;
+        if objects.len() > gpu.capacity {
             let capacity = objects.len().next_power_of_two();
-            (self.object_buffer, self.object) = object_group(device, layouts, capacity);
-            self.object_capacity = capacity;
+            (self.objects_gpu, self.object, self.objects) =
+                ObjectBuffers::new(device, layouts, gpu.stride, capacity);
         }
         if objects.is_empty() {
             return;
         }
-        queue.write_buffer(&self.object_buffer, 0, bytemuck::cast_slice(objects));
+        let gpu = &self.objects_gpu;
+        queue.write_buffer(&gpu.array, 0, bytemuck::cast_slice(objects));
+        let stride = gpu.stride as usize;
+        let mut slots = vec![0u8; stride * objects.len()];
+        for (slot, o) in slots.chunks_mut(stride).zip(objects) {
+            slot[..size_of::<ObjectUniforms>()].copy_from_slice(bytemuck::bytes_of(o));
+        }
+        queue.write_buffer(&gpu.slots, 0, &slots);
+    }
+
+    /// The dynamic offset of object `index`'s uniform slot.
+    pub fn object_offset(&self, index: usize) -> u32 {
+        (index as u64 * self.objects_gpu.stride) as u32
     }
 
     pub fn pattern(&self, p: BuiltinPattern) -> &wgpu::BindGroup {
@@ -331,24 +368,68 @@ impl Bindings {
     }
 }
 
-fn object_group(
-    device: &wgpu::Device,
-    layouts: &Layouts,
+/// The objects' values twice over: uniform slots `stride` apart (the dynamic offset
+/// alignment) and a tight storage array, each for `capacity` objects.
+#[derive(Debug)]
+struct ObjectBuffers {
+    slots: wgpu::Buffer,
+    array: wgpu::Buffer,
+    stride: u64,
     capacity: usize,
-) -> (wgpu::Buffer, wgpu::BindGroup) {
-    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("object uniforms"),
-        size: (size_of::<ObjectUniforms>() * capacity) as u64,
-        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("object"),
-        layout: &layouts.object,
-        entries: &[wgpu::BindGroupEntry {
-            binding: 0,
-            resource: buffer.as_entire_binding(),
-        }],
-    });
-    (buffer, group)
+}
+
+impl ObjectBuffers {
+    /// The buffers with their bind groups (one object, many objects).
+    fn new(
+        device: &wgpu::Device,
+        layouts: &Layouts,
+        stride: u64,
+        capacity: usize,
+    ) -> (Self, wgpu::BindGroup, wgpu::BindGroup) {
+        let buffer = |label, size, usage| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size,
+                usage: usage | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })
+        };
+        let slots = buffer(
+            "object uniforms",
+            stride * capacity as u64,
+            wgpu::BufferUsages::UNIFORM,
+        );
+        let array = buffer(
+            "objects",
+            (size_of::<ObjectUniforms>() * capacity) as u64,
+            wgpu::BufferUsages::STORAGE,
+        );
+        let group = |label, layout, resource| {
+            device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(label),
+                layout,
+                entries: &[wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource,
+                }],
+            })
+        };
+        let object = group(
+            "object",
+            &layouts.object,
+            wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                buffer: &slots,
+                offset: 0,
+                size: NonZeroU64::new(size_of::<ObjectUniforms>() as u64),
+            }),
+        );
+        let objects = group("objects", &layouts.objects, array.as_entire_binding());
+        let buffers = Self {
+            slots,
+            array,
+            stride,
+            capacity,
+        };
+        (buffers, object, objects)
+    }
 }

@@ -99,8 +99,7 @@ impl ColourPass {
     ) {
         let bindings = draw.bindings;
         pass.set_bind_group(0, &bindings.frame, &[]);
-        pass.set_bind_group(1, &bindings.object, &[]);
-        let runs = draw.runs(|object, mesh| {
+        for (index, object, mesh) in draw.objects() {
             let pattern = match &object.colour.fill {
                 Fill::Pattern {
                     source: PatternSource::Builtin(p),
@@ -117,12 +116,10 @@ impl ColourPass {
                 cull: mesh.cull,
                 variant: variant_of(&object.colour.fill),
             };
-            (key, pattern)
-        });
-        for ((key, pattern), mesh, objects) in runs {
             pass.set_pipeline(&self.pipelines.get(device, key));
+            pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
             pass.set_bind_group(2, pattern, &[]);
-            mesh.draw(pass, objects);
+            mesh.draw(pass, 0..1);
         }
     }
 }

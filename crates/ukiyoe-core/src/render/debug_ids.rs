@@ -38,7 +38,7 @@ fn build(
 impl DebugIdsPass {
     pub fn new(context: &RenderContext, layouts: &Layouts) -> Result<Self> {
         // Group 1 is unused; group 2 holds the id texture.
-        let groups = [&layouts.frame, &layouts.object, &layouts.id_texture];
+        let groups = [&layouts.frame, &layouts.objects, &layouts.id_texture];
         Ok(Self {
             pipelines: FormatPipelines::new(context, layouts, "debug_ids", &groups, build)?,
         })

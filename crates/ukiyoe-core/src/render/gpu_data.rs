@@ -17,7 +17,7 @@ pub(crate) struct FrameUniforms {
     pub _pad: [u32; 3],
 }
 
-/// Per-object values: bind group 1 holds an array of them, one per scene object.
+/// Per-object values: bind group 1, as one uniform slot per object or a storage array of them.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
 pub(crate) struct ObjectUniforms {

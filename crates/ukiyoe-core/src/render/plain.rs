@@ -61,13 +61,14 @@ impl PlainPass {
     ) {
         let bindings = draw.bindings;
         pass.set_bind_group(0, &bindings.frame, &[]);
-        pass.set_bind_group(1, &bindings.object, &[]);
-        for (key, mesh, objects) in draw.runs(|_, mesh| PipelineKey {
-            cull: mesh.cull,
-            ..PipelineKey::plain(format)
-        }) {
+        for (index, _, mesh) in draw.objects() {
+            let key = PipelineKey {
+                cull: mesh.cull,
+                ..PipelineKey::plain(format)
+            };
             pass.set_pipeline(&self.pipelines.get(device, key));
-            mesh.draw(pass, objects);
+            pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
+            mesh.draw(pass, 0..1);
         }
     }
 }

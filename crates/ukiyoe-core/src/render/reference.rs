@@ -82,7 +82,7 @@ impl ReferencePass {
         let device = context.device();
         let module = context.shader("reference")?;
         let layout =
-            layouts.pipeline_layout(device, "reference", &[&layouts.frame, &layouts.object]);
+            layouts.pipeline_layout(device, "reference", &[&layouts.frame, &layouts.objects]);
         let depth_pipeline = |cull: Cull| {
             build_pipeline(
                 device,
@@ -236,7 +236,7 @@ impl ReferencePass {
                 )),
             );
             pass.set_bind_group(0, &bindings.frame, &[]);
-            pass.set_bind_group(1, &bindings.object, &[]);
+            pass.set_bind_group(1, &bindings.objects, &[]);
             let order: Vec<usize> = (0..scene.objects.len())
                 .filter(|&i| scene.objects[i].visible)
                 .collect();
@@ -270,7 +270,7 @@ impl ReferencePass {
             if let Some(edges) = &self.edges {
                 pass.set_pipeline(&self.edge_pipeline);
                 pass.set_bind_group(0, &bindings.frame, &[]);
-                pass.set_bind_group(1, &bindings.object, &[]);
+                pass.set_bind_group(1, &bindings.objects, &[]);
                 pass.set_vertex_buffer(0, edges.slice(..));
                 pass.draw(0..self.records.len() as u32, 0..1);
             }

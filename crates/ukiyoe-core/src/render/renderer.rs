@@ -422,7 +422,7 @@ impl Renderer {
                         &mut pass,
                         format,
                         &self.bindings.frame,
-                        &self.bindings.object,
+                        &self.bindings.objects,
                         &group,
                     );
                 }

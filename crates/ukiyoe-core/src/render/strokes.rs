@@ -95,7 +95,7 @@ fn build(
 
 impl StrokePass {
     pub fn new(context: &RenderContext, layouts: &Layouts) -> Result<Self> {
-        let groups = [&layouts.frame, &layouts.object, &layouts.texture];
+        let groups = [&layouts.frame, &layouts.objects, &layouts.texture];
         Ok(Self {
             pipelines: FormatPipelines::new(context, layouts, "strokes", &groups, build)?,
             vertices: None,
@@ -174,7 +174,7 @@ impl StrokePass {
         pass.set_bind_group(0, &bindings.frame, &[]);
         pass.set_vertex_buffer(0, vertices.slice(..));
         pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
-        pass.set_bind_group(1, &bindings.object, &[]);
+        pass.set_bind_group(1, &bindings.objects, &[]);
         // Objects' ranges follow each other in the index buffer: those with the same brush are
         // one draw (each vertex carries its object's index for the ink).
         let mut runs: Vec<(&wgpu::BindGroup, u32, (u32, u32))> = Vec::new();
