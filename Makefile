@@ -54,6 +54,7 @@ bench: build
 	$(VENV)/bin/ukiyoe bench
 	$(VENV)/bin/ukiyoe bench --coherence
 	$(VENV)/bin/ukiyoe bench --tessellation
+	$(VENV)/bin/ukiyoe bench --scaling --plots docs/benchmarks
 
 # Release artefacts in dist/: an abi3 wheel for CPython >= 3.9 tagged manylinux2014
 # (manylinux_2_17: glibc 2.17 and later), linked with zig so that it needs no newer glibc

@@ -183,6 +183,12 @@ def _param_table(name: str) -> str:
     return "\n".join(rows)
 
 
+def benchmarks() -> str:
+    """BENCHMARKS.md less its title, its plots (docs/benchmarks/*.png) linked from here."""
+    text = (ROOT / "BENCHMARKS.md").read_text().split("\n", 1)[1]
+    return text.replace("](docs/benchmarks/", "](benchmarks/")
+
+
 def on_page_markdown(markdown: str, page: Any, config: Any, files: Any, **kwargs: Any) -> str:
     if "ukiyoe:" not in markdown:
         return markdown
@@ -199,6 +205,8 @@ def on_page_markdown(markdown: str, page: Any, config: Any, files: Any, **kwargs
             return json.loads((FIGURES / "printed.json").read_text())[argument]
         if kind == "param" and argument:
             return _param_table(argument)
+        if kind == "benchmarks":
+            return benchmarks()
         log.warning("%s: unknown marker %r", page.file.src_uri, match.group(0))
         return match.group(0)
 
