@@ -29,7 +29,7 @@ $(PY):
 	$(VENV)/bin/pip install -q --upgrade pip
 
 venv: $(PY)
-	$(VENV)/bin/pip install -q "maturin>=1.9,<2" numpy trimesh pillow imageio imageio-ffmpeg tqdm pytest ruff mypy matplotlib
+	$(VENV)/bin/pip install -q "maturin>=1.9,<2" numpy trimesh pillow imageio imageio-ffmpeg tqdm pytest ruff mypy matplotlib scipy
 
 build: system venv
 	$(VENV)/bin/maturin develop -q --release

@@ -25,8 +25,13 @@ const TAPER_FRACTION: f32 = 0.35;
 const KIND_BOUNDARY: u32 = 1u;
 const KIND_CREASE: u32 = 2u;
 const KIND_SILHOUETTE: u32 = 4u;
+// Added to the kind of a hidden line (strips::HIDDEN_STROKE).
+const HIDDEN_STROKE: u32 = 8u;
 
 fn stroke_ink(object: u32, kind: u32) -> vec4<f32> {
+    if (kind & HIDDEN_STROKE) != 0u {
+        return objects[object].hidden_ink;
+    }
     switch kind {
         case KIND_SILHOUETTE: { return objects[object].silhouette_ink; }
         case KIND_BOUNDARY: { return objects[object].boundary_ink; }
@@ -57,6 +62,8 @@ struct StrokeOut {
     @location(4) brush_px: f32,
     // The stroke's ink, looked up per vertex: a storage read in every fragment costs more.
     @location(5) @interpolate(flat) ink: vec4<f32>,
+    // Dash and gap lengths (output pixels) of a hidden line; 0 for a visible one.
+    @location(6) @interpolate(flat) dash_px: vec2<f32>,
 }
 
 @vertex
@@ -69,6 +76,10 @@ fn vs_stroke(in: StrokeIn) -> StrokeOut {
     out.width_px = in.width_px;
     out.brush_px = in.arc_origin_px + in.along_px;
     out.ink = stroke_ink(in.object, in.kind);
+    out.dash_px = vec2<f32>(0.0);
+    if (in.kind & HIDDEN_STROKE) != 0u {
+        out.dash_px = objects[in.object].hidden_dash_px.xy;
+    }
     return out;
 }
 
@@ -97,6 +108,14 @@ fn fs_stroke(in: StrokeOut) -> @location(0) vec4<f32> {
         let image = textureSample(brush_texture, clamp_sampler, vec2<f32>(along, across_v));
         let body = clamp((1.0 - abs(in.across)) / edge + 0.5, 0.0, 1.0);
         coverage = body * image.a;
+    }
+    if in.dash_px.x > 0.0 {
+        // A hidden line: even dashes along it, with no brush texture to break them up.
+        let period = in.dash_px.x + in.dash_px.y;
+        let at = in.along_px - floor(in.along_px / period) * period;
+        let dash = clamp(min(at, in.dash_px.x - at) + 0.5, 0.0, 1.0);
+        let body = clamp((1.0 - abs(in.across)) / edge + 0.5, 0.0, 1.0);
+        coverage = body * dash;
     }
     return vec4<f32>(encode_output(in.ink.rgb), coverage * in.ink.a);
 }

@@ -166,7 +166,7 @@ def test_merging_joins_strokes_that_touch_end_to_end_and_ordering_cuts_travel() 
         _objects_stroke(0, [[30, 0], [20, 0]], 2),
         _objects_stroke(0, [[0, 0], [10, 0]], 3),
     )
-    merged = plot_paths(strokes, merge=True)[(0, None)]
+    merged = plot_paths(strokes, merge=True)[(0, "lines")]
     assert sorted(len(p.stroke_ids) for p in merged) == [1, 3]
     line = next(p for p in merged if len(p.stroke_ids) == 3)
     assert {tuple(line.points[0]), tuple(line.points[-1])} == {(0.0, 0.0), (30.0, 0.0)}

@@ -110,9 +110,11 @@ _PolylineOut = tuple[
     float,
     npt.NDArray[np.float32],
     npt.NDArray[np.uint8],
+    bool,
 ]
 """(object index, (k, 2) float32 points, (m,) uint32 global edge ids, stroke id, brush
-origin, (m,) float32 brush coordinate per edge, (m,) uint8 kind flags per edge)."""
+origin, (m,) float32 brush coordinate per edge, (m,) uint8 kind flags per edge, visible:
+False for a hidden line)."""
 
 _Timings = list[tuple[str, float]]
 """(stage, milliseconds) in pipeline order."""

@@ -174,6 +174,7 @@ _COLUMNS = (
     ("scan", "scan"),
     ("trace", "trace"),
     ("link", "link"),
+    ("hidden", "hidden"),
     ("strips", "strips"),
     ("colour", "colour"),
     ("strokes", "strokes"),

@@ -26,6 +26,7 @@ Animations are streamed to their file one frame at a time.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import io
 import math
 import os
@@ -167,6 +168,9 @@ def _parser() -> argparse.ArgumentParser:
         command.add_argument("--elevation", type=_number(*ELEVATIONS), default=20.0, help="degrees")
         command.add_argument("--style", choices=styles, default="edo")
         command.add_argument("--reference-scale", type=_number(*REFERENCE_SCALES), default=1.0)
+        command.add_argument(
+            "--hidden-lines", action="store_true", help="also draw the hidden lines, dashed"
+        )
 
     render = command("render", "render one model to an image")
     view_options(render, (1280, 720))
@@ -483,7 +487,11 @@ def _model_scene(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     from .styles import Preset
 
     preset = Preset.from_name(args.style)
-    return Scene.from_model(args.model, preset), preset
+    scene = Scene.from_model(args.model, preset)
+    if args.hidden_lines:
+        for obj in scene.objects:
+            obj.lines = dataclasses.replace(obj.lines, hidden_lines=True)
+    return scene, preset
 
 
 def _renderer(args: argparse.Namespace, preset):  # type: ignore[no-untyped-def]

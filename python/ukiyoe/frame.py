@@ -74,6 +74,10 @@ class Stroke:
     ``edge_kinds`` ``(m,) uint8`` are each edge's kind flags this frame (1 boundary, 2
     crease, 4 silhouette, or-ed, as :class:`ObjectEdges` has them); :attr:`kind` names the
     stroke's kind by most of its edges.
+
+    ``visible`` is False for a hidden line: the occluded part of important edges, drawn
+    dashed (``dash_px``: dash and gap lengths) at ``opacity``, for objects whose
+    :class:`LineStyle` has ``hidden_lines`` on. Hidden strokes get new ids every frame.
     """
 
     object: int
@@ -85,6 +89,9 @@ class Stroke:
     arc_origin_px: float = 0.0
     edge_arc_px: np.ndarray = field(default_factory=_no_arcs)
     edge_kinds: np.ndarray = field(default_factory=_no_kinds)
+    visible: bool = True
+    dash_px: tuple[float, float] | None = None
+    opacity: float = 1.0
 
     @property
     def kind(self) -> str | None:
@@ -101,6 +108,9 @@ class Stroke:
             and self.width_px == other.width_px
             and self.ink == other.ink
             and self.arc_origin_px == other.arc_origin_px
+            and self.visible == other.visible
+            and self.dash_px == other.dash_px
+            and self.opacity == other.opacity
             and np.array_equal(self.points, other.points)
             and np.array_equal(self.edges, other.edges)
             and np.array_equal(self.edge_arc_px, other.edge_arc_px)
@@ -191,7 +201,8 @@ class Frame:
         """The strokes as SVG: one ``<path>`` per polyline, with its stroke width and ink and
         ``id="stroke-N"`` from :attr:`Stroke.id`, so a stroke can be followed from frame to
         frame; each object's paths in their own Inkscape layer (``object-N``), with a sub-layer
-        per kind of line (``object-N-silhouette``, ``-boundary``, ``-crease``).
+        per kind of line (``object-N-silhouette``, ``-boundary``, ``-crease``) and one for its
+        hidden lines (``object-N-hidden``, dashed).
 
         No segment is drawn twice (a repeated one starts a new subpath). For plotters,
         ``merge`` joins strokes that touch end to end into one path (its ``id`` is the first
@@ -217,7 +228,7 @@ class Frame:
             )
         drawn: set[tuple[tuple[float, float], tuple[float, float]]] = set()
         layer = None
-        for (index, kind), paths in plot_paths(self.strokes, merge=merge, order=order).items():
+        for (index, name), paths in plot_paths(self.strokes, merge=merge, order=order).items():
             if layer != index:
                 if layer is not None:
                     lines.append("</g>")
@@ -226,7 +237,6 @@ class Frame:
                     f'inkscape:label="object {index}">'
                 )
                 layer = index
-            name = kind or "lines"
             lines.append(
                 f'<g id="object-{index}-{name}" inkscape:groupmode="layer" inkscape:label="{name}">'
             )
@@ -240,9 +250,15 @@ class Frame:
                     if len(p.stroke_ids) > 1
                     else ""
                 )
+                dashed = (
+                    f' stroke-dasharray="{p.dash_px[0]:g} {p.dash_px[1]:g}"'
+                    if p.dash_px is not None
+                    else ""
+                )
+                faint = f' stroke-opacity="{p.opacity:g}"' if p.opacity < 1 else ""
                 lines.append(
                     f'<path id="stroke-{p.stroke_ids[0]}"{merged} d={quoteattr(d)} fill="none" '
-                    f'stroke="rgb({r},{g},{b})" '
+                    f'stroke="rgb({r},{g},{b})"{faint}{dashed} '
                     f'stroke-width="{p.width_px:g}" stroke-linecap="round" '
                     f'stroke-linejoin="round"/>'
                 )

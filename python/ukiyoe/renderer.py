@@ -222,13 +222,18 @@ def _scene(scene: Scene, camera: Camera) -> tuple[Any, Any]:
 
 def strokes_from(
     scene: Scene,
-    polylines: list[tuple[int, np.ndarray, np.ndarray, int, float, np.ndarray, np.ndarray]],
+    polylines: list[tuple[int, np.ndarray, np.ndarray, int, float, np.ndarray, np.ndarray, bool]],
 ) -> tuple[Stroke, ...]:
     """Native polylines as :class:`Stroke` s carrying their object's stroke width and ink."""
     strokes = []
-    for obj, points, edges, stroke_id, origin, arcs, kinds in polylines:
+    for obj, points, edges, stroke_id, origin, arcs, kinds, visible in polylines:
         lines = scene.objects[obj].lines
         ink, scale = _ink_and_width_scale(lines, kinds)
+        dash, opacity = None, 1.0
+        if not visible:
+            ink = cast(RGB, lines.ink if lines.hidden_ink is None else lines.hidden_ink)
+            scale *= lines.hidden_width_scale
+            dash, opacity = (lines.hidden_dash_px, lines.hidden_gap_px), lines.hidden_opacity
         strokes.append(
             Stroke(
                 obj,
@@ -240,6 +245,9 @@ def strokes_from(
                 float(origin),
                 _readonly(arcs),
                 _readonly(kinds),
+                bool(visible),
+                dash,
+                opacity,
             )
         )
     return tuple(strokes)

@@ -303,6 +303,11 @@ class LineStyle:
       1.3 for silhouettes makes the contour heavier than the folds, as in prints.
     - ``silhouette_ink``, ``boundary_ink``, ``crease_ink``: the ink of strokes of each kind,
       None for ``ink``; e.g. a grey ``crease_ink`` keeps the folds quieter than the contour.
+    - ``hidden_lines``: also draw the occluded parts of the important edges inside the frame,
+      as strokes of their own (``Stroke.visible`` False, their own SVG layer): dashed
+      (``hidden_dash_px`` on, ``hidden_gap_px`` off, along the stroke, each [0, 1024]), in
+      ``hidden_ink`` (None for ``ink``) at ``hidden_opacity`` [0, 1], ``hidden_width_scale``
+      [0, 16] times as wide as a visible stroke of their kind.
     """
 
     ink: ColourLike = (0.08, 0.07, 0.07)
@@ -325,11 +330,17 @@ class LineStyle:
     silhouette_ink: ColourLike | None = None
     boundary_ink: ColourLike | None = None
     crease_ink: ColourLike | None = None
+    hidden_lines: bool = False
+    hidden_ink: ColourLike | None = None
+    hidden_opacity: float = 0.6
+    hidden_width_scale: float = 0.6
+    hidden_dash_px: float = 6.0
+    hidden_gap_px: float = 4.0
 
     def __post_init__(self) -> None:
         ink = rgb(self.ink, "ink")
         _set(self, "ink", ink)
-        for name in ("silhouette_ink", "boundary_ink", "crease_ink"):
+        for name in ("silhouette_ink", "boundary_ink", "crease_ink", "hidden_ink"):
             if getattr(self, name) is not None:
                 _set(self, name, rgb(getattr(self, name), name))
         for name in (
@@ -337,6 +348,10 @@ class LineStyle:
             "silhouette_width_scale",
             "boundary_width_scale",
             "crease_width_scale",
+            "hidden_opacity",
+            "hidden_width_scale",
+            "hidden_dash_px",
+            "hidden_gap_px",
             "crease_angle_deg",
             "max_link_angle_deg",
             "min_length_px",
@@ -345,7 +360,7 @@ class LineStyle:
             _set(self, name, _number(name, getattr(self, name)))
         for name in ("search_width_px", "max_misses", "link_depth"):
             _set(self, name, _count(name, getattr(self, name)))
-        for name in ("boundaries", "creases", "silhouettes", "enabled"):
+        for name in ("boundaries", "creases", "silhouettes", "enabled", "hidden_lines"):
             _set(self, name, _flag(name, getattr(self, name)))
         if self.brush is not None:
             _set(self, "brush", _texture("brush", self.brush))

@@ -2,9 +2,10 @@
 
 The strokes of each object go to their own Inkscape layer (a ``<g>`` with
 ``inkscape:groupmode="layer"``), with a sub-layer per kind of line (silhouette, boundary,
-crease: :attr:`ukiyoe.Stroke.kind`), so an editor shows them as layers and a plotter can take
-one at a time. Within a layer, :func:`plot_paths` can merge strokes that touch end to end (same
-width and ink) into one path, and order the paths to cut the pen's travel between them:
+crease: :attr:`ukiyoe.Stroke.kind`) and one for its hidden lines, so an editor shows them as
+layers and a plotter can take one at a time. Within a layer, :func:`plot_paths` can merge
+strokes that touch end to end (same width, ink and dashes) into one path, and order the paths
+to cut the pen's travel between them:
 nearest neighbour from the sheet's origin, each path entered from whichever end is nearer
 (flipped when that is its last point). :func:`pen_travel` measures that travel, so the two
 orders can be compared.
@@ -14,7 +15,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -33,28 +34,40 @@ TOUCH_PX = 0.5
 @dataclass(frozen=True)
 class PlotPath:
     """One SVG path: ``points`` ``(k, 2) float32`` in pixels, the ids of the strokes it draws
-    (several when merged), their object, kind, width and ink."""
+    (several when merged), their object, layer (their kind, or ``"hidden"`` for hidden
+    lines, ``"lines"`` for neither), width, ink, dashes and opacity."""
 
     points: np.ndarray
     stroke_ids: tuple[int, ...]
     object: int
-    kind: str | None
+    layer: str
     width_px: float
     ink: tuple[float, float, float]
+    dash_px: tuple[float, float] | None = None
+    opacity: float = 1.0
+
+    @property
+    def style(self) -> tuple[object, ...]:
+        """What paths must share to be merged: object, layer, width, ink, dashes, opacity."""
+        return (self.object, self.layer, self.width_px, self.ink, self.dash_px, self.opacity)
 
     @property
     def ends(self) -> tuple[np.ndarray, np.ndarray]:
         return self.points[0], self.points[-1]
 
     def reversed(self) -> PlotPath:
-        return PlotPath(
-            self.points[::-1], self.stroke_ids, self.object, self.kind, self.width_px, self.ink
-        )
+        return replace(self, points=self.points[::-1])
+
+
+def _layer(stroke: Stroke) -> str:
+    if not stroke.visible:
+        return "hidden"
+    return stroke.kind or "lines"
 
 
 def _paths(strokes: Iterable[Stroke]) -> list[PlotPath]:
     return [
-        PlotPath(s.points, (s.id,), s.object, s.kind, s.width_px, s.ink)
+        PlotPath(s.points, (s.id,), s.object, _layer(s), s.width_px, s.ink, s.dash_px, s.opacity)
         for s in strokes
         if len(s.points)
     ]
@@ -71,12 +84,7 @@ def _merged(paths: list[PlotPath]) -> list[PlotPath]:
         while grown:
             grown = False
             for i, other in enumerate(open_paths):
-                if (other.object, other.kind, other.width_px, other.ink) != (
-                    chain.object,
-                    chain.kind,
-                    chain.width_px,
-                    chain.ink,
-                ):
+                if other.style != chain.style:
                     continue
                 joined = _join(chain, other)
                 if joined is not None:
@@ -94,7 +102,7 @@ def _join(a: PlotPath, b: PlotPath) -> PlotPath | None:
         if np.linalg.norm(first.points[-1] - second.points[0]) <= TOUCH_PX:
             points = np.concatenate([first.points, second.points[1:]])
             ids = first.stroke_ids + second.stroke_ids
-            return PlotPath(points, ids, a.object, a.kind, a.width_px, a.ink)
+            return replace(a, points=points, stroke_ids=ids)
     return None
 
 
@@ -120,13 +128,14 @@ def _ordered(paths: list[PlotPath]) -> list[PlotPath]:
 
 def plot_paths(
     strokes: Sequence[Stroke], *, merge: bool = False, order: bool = False
-) -> dict[tuple[int, str | None], list[PlotPath]]:
-    """The strokes as paths, grouped by object and kind (objects in order, then kinds as
-    :data:`ukiyoe.frame.KINDS` lists them): merged where they touch end to end when
-    ``merge``, ordered to cut pen-up travel when ``order``, else in emission order."""
-    groups: dict[tuple[int, str | None], list[PlotPath]] = {}
+) -> dict[tuple[int, str], list[PlotPath]]:
+    """The strokes as paths, grouped by object and layer (objects in order, then kinds as
+    :data:`ukiyoe.frame.KINDS` lists them, then the hidden lines): merged where they touch
+    end to end when ``merge``, ordered to cut pen-up travel when ``order``, else in emission
+    order."""
+    groups: dict[tuple[int, str], list[PlotPath]] = {}
     for path in _paths(strokes):
-        groups.setdefault((path.object, path.kind), []).append(path)
+        groups.setdefault((path.object, path.layer), []).append(path)
     for key, paths in groups.items():
         if merge:
             paths = _merged(paths)
@@ -136,11 +145,14 @@ def plot_paths(
     return dict(sorted(groups.items(), key=lambda item: (item[0][0], _kind_rank(item[0][1]))))
 
 
-def _kind_rank(kind: str | None) -> int:
-    return KINDS.index(kind) if kind in KINDS else len(KINDS)
+_LAYERS = (*KINDS, "lines", "hidden")
 
 
-def pen_travel(groups: dict[tuple[int, str | None], list[PlotPath]]) -> float:
+def _kind_rank(layer: str) -> int:
+    return _LAYERS.index(layer)
+
+
+def pen_travel(groups: dict[tuple[int, str], list[PlotPath]]) -> float:
     """Pen-up travel in pixels to draw ``groups`` layer after layer, starting at the origin."""
     pen = np.zeros(2, dtype=np.float64)
     travel = 0.0

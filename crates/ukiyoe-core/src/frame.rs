@@ -18,6 +18,7 @@ pub struct Timings {
     pub scan: f64,
     pub trace: f64,
     pub link: f64,
+    pub hidden: f64,
     pub strips: f64,
     pub colour: f64,
     pub strokes: f64,
@@ -27,13 +28,14 @@ pub struct Timings {
 
 impl Timings {
     /// The stage names, in pipeline order (the one list: Python's `ukiyoe.STAGES` is this).
-    pub const NAMES: [&'static str; 11] = [
+    pub const NAMES: [&'static str; 12] = [
         "important_edges",
         "reference",
         "reference_readback",
         "scan",
         "trace",
         "link",
+        "hidden",
         "strips",
         "colour",
         "strokes",
@@ -42,7 +44,7 @@ impl Timings {
     ];
 
     /// Stage names and values in pipeline order.
-    pub fn stages(&self) -> [(&'static str, f64); 11] {
+    pub fn stages(&self) -> [(&'static str, f64); 12] {
         let values = [
             self.important_edges,
             self.reference,
@@ -50,6 +52,7 @@ impl Timings {
             self.scan,
             self.trace,
             self.link,
+            self.hidden,
             self.strips,
             self.colour,
             self.strokes,

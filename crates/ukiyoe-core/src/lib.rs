@@ -1,12 +1,13 @@
 //! ukiyoe-core: ukiyo-e woodblock-print rendering of triangle meshes, after Brown &
 //! Arandjelović (2020). Modules follow the pipeline: mesh (with its repair) → important edges → reference →
-//! scan → trace → link → chain memory → strips → passes.
+//! scan → trace → link → chain memory → hidden lines → strips → passes.
 
 pub mod camera;
 pub mod coherence;
 pub mod edges;
 pub mod error;
 pub mod frame;
+pub mod hidden;
 pub mod important;
 pub mod lines;
 pub mod link;

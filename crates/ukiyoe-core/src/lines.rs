@@ -6,6 +6,7 @@ use std::time::Instant;
 use crate::camera::{Camera, PixelGrid, Projector};
 use crate::error::{Error, Result};
 use crate::frame::{ms_since, Timings};
+use crate::hidden::{arc_at_edges, hidden_polylines};
 use crate::important::{important_edges, ImportantEdges};
 use crate::link::{link, LinkObject, LinkParams, Polyline, VertexPixels};
 use crate::memory::ChainMemory;
@@ -215,7 +216,10 @@ pub fn line_strips(
     let params: Vec<StripParams> = scene
         .objects
         .iter()
-        .map(|o| StripParams::from(&o.lines.params))
+        .map(|o| StripParams {
+            hidden_width_scale: o.lines.hidden.width_scale,
+            ..StripParams::from(&o.lines.params)
+        })
         .collect();
     build_strips(polylines, reference, output, &params)
 }
@@ -367,6 +371,21 @@ pub fn analyse(
     );
     assign_edge_kinds(&mut polylines, edges);
     timings.link = ms_since(start);
+
+    let start = Instant::now();
+    let mut hidden = scale_polylines(
+        &hidden_polylines(scene, camera, edges, ids, &traced),
+        ids.grid(),
+        output,
+    );
+    assign_edge_kinds(&mut hidden, edges);
+    let first = memory.take_ids(hidden.len());
+    for (k, p) in hidden.iter_mut().enumerate() {
+        p.id = first + k as u64;
+        p.edge_arc_px = arc_at_edges(p);
+    }
+    polylines.append(&mut hidden);
+    timings.hidden = ms_since(start);
 
     let start = Instant::now();
     // Already in output pixels.

@@ -40,6 +40,8 @@ pub struct Polyline {
     /// lets a chain drawn last frame stay while it shrinks a little, positive holds back a
     /// short chain that is new this frame, so strokes near the minimum do not flicker.
     pub min_length_offset_px: f32,
+    /// A hidden line: a chain of the occluded parts of edges (see [`crate::hidden`]).
+    pub hidden: bool,
 }
 
 impl Polyline {

@@ -359,6 +359,14 @@ impl ChainMemory {
 }
 
 impl ChainMemory {
+    /// `count` stroke ids never given before (to strokes the memory does not follow, such as
+    /// hidden lines): the first of them.
+    pub fn take_ids(&mut self, count: usize) -> u64 {
+        let first = self.next_id;
+        self.next_id += count as u64;
+        first
+    }
+
     /// Notes which of this frame's chains were drawn (by stroke id), after the strips.
     pub fn set_drawn(&mut self, ids: impl IntoIterator<Item = u64>) {
         let mut ids: Vec<u64> = ids.into_iter().collect();

@@ -29,7 +29,7 @@ pub struct StripVertex {
     /// Index of the object in the scene.
     pub object: u32,
     /// The polyline's kind of line ([`dominant_kind`] of its edges; 0 for none), for its
-    /// ink and width.
+    /// ink and width, with [`HIDDEN_STROKE`] for a hidden line.
     pub kind: u32,
 }
 
@@ -51,6 +51,8 @@ pub struct StripParams {
     pub min_length_px: f32,
     /// Cap on the mitre scale of corner ribs (at least 1).
     pub scale_limit: f32,
+    /// Factor on the width of hidden lines.
+    pub hidden_width_scale: f32,
 }
 
 impl From<&LineParams> for StripParams {
@@ -60,9 +62,14 @@ impl From<&LineParams> for StripParams {
             kind_widths: p.kind_widths,
             min_length_px: p.min_length_px,
             scale_limit: p.scale_limit,
+            hidden_width_scale: 1.0,
         }
     }
 }
+
+/// The flag added to a strip vertex's `kind` for a hidden line, which the stroke pass draws
+/// dashed in the hidden ink.
+pub const HIDDEN_STROKE: u32 = 8;
 
 /// Per-axis factor from reference to output pixels (the two may differ in aspect).
 pub fn resolution_scale(reference: PixelGrid, output: PixelGrid) -> Vec2 {
@@ -100,7 +107,12 @@ pub fn build_strips(
             continue;
         };
         let kind = dominant_kind(&polyline.edge_kinds);
-        let width = p.width_px * p.kind_widths.of(kind);
+        let hidden = if polyline.hidden {
+            p.hidden_width_scale
+        } else {
+            1.0
+        };
+        let width = p.width_px * p.kind_widths.of(kind) * hidden;
         let width = if width.is_finite() {
             width.max(0.0)
         } else {
@@ -143,7 +155,7 @@ pub fn build_strips(
                     arc_origin_px,
                     polyline: index as u32,
                     object: polyline.object,
-                    kind: u32::from(kind),
+                    kind: u32::from(kind) | if polyline.hidden { HIDDEN_STROKE } else { 0 },
                 });
             }
         }
@@ -331,6 +343,7 @@ mod tests {
             kind_widths: KindWidths::default(),
             min_length_px,
             scale_limit,
+            hidden_width_scale: 1.0,
         }
     }
 

@@ -225,6 +225,36 @@ pub struct KindInks {
     pub crease: Option<Rgb>,
 }
 
+/// Hidden lines: the occluded parts of an object's important edges inside the frame, drawn
+/// as strokes of their own, dashed, fainter and thinner than the visible ones.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HiddenLines {
+    /// False (the default) finds and draws none.
+    pub enabled: bool,
+    /// `None` for the style's ink.
+    pub ink: Option<Rgb>,
+    /// How much of the ink covers the paper, in [0, 1].
+    pub opacity: f32,
+    /// Factor on the stroke width.
+    pub width_scale: f32,
+    /// Dash and gap lengths along the stroke, output pixels.
+    pub dash_px: f32,
+    pub gap_px: f32,
+}
+
+impl Default for HiddenLines {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            ink: None,
+            opacity: 0.6,
+            width_scale: 0.6,
+            dash_px: 6.0,
+            gap_px: 4.0,
+        }
+    }
+}
+
 /// An object's keyblock: line parameters, ink colour and brush.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LineStyle {
@@ -235,6 +265,7 @@ pub struct LineStyle {
     pub brush: Brush,
     /// False draws no lines for this object.
     pub enabled: bool,
+    pub hidden: HiddenLines,
 }
 
 impl Default for LineStyle {
@@ -245,6 +276,7 @@ impl Default for LineStyle {
             kind_inks: KindInks::default(),
             brush: Brush::Ink,
             enabled: true,
+            hidden: HiddenLines::default(),
         }
     }
 }
@@ -264,6 +296,14 @@ impl LineStyle {
                 check_rgb(name, ink)?;
             }
         }
+        let hidden = &self.hidden;
+        if let Some(ink) = hidden.ink {
+            check_rgb("hidden_ink", ink)?;
+        }
+        check_range("hidden_opacity", hidden.opacity, 0.0, 1.0)?;
+        check_range("hidden_width_scale", hidden.width_scale, 0.0, 16.0)?;
+        check_range("hidden_dash_px", hidden.dash_px, 0.0, 1024.0)?;
+        check_range("hidden_gap_px", hidden.gap_px, 0.0, 1024.0)?;
         Ok(())
     }
 

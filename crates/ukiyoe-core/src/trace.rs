@@ -319,6 +319,21 @@ impl TracedEdges {
         }
         let start = self.segments.len() as u32;
         trace_joined_into(image, id, edge, params, end_ids, &mut self.segments);
+        self.record(id, edge, start);
+    }
+
+    /// Records `segments` (ordered from end 0 to end 1) as the trace of edge `id` along
+    /// `edge`, as if traced; an id already recorded keeps its first trace.
+    pub fn insert(&mut self, id: u32, edge: &ProjectedEdge, segments: &[Segment]) {
+        if self.get(id).is_some() {
+            return;
+        }
+        let start = self.segments.len() as u32;
+        self.segments.extend_from_slice(segments);
+        self.record(id, edge, start);
+    }
+
+    fn record(&mut self, id: u32, edge: &ProjectedEdge, start: u32) {
         let end = self.segments.len() as u32;
         let slot = id as usize;
         if slot >= self.slots.len() {

@@ -11,8 +11,8 @@ use ukiyoe_core::link::Polyline;
 use ukiyoe_core::params::{EdgeKindSwitches, KindWidths, LineParams};
 use ukiyoe_core::scene::{Light, Object, Scene};
 use ukiyoe_core::style::{
-    Brush, BuiltinPattern, ColourStyle, Fill, Image, KindInks, LineStyle, Noise, PatternSource,
-    Rgb, Shading,
+    Brush, BuiltinPattern, ColourStyle, Fill, HiddenLines, Image, KindInks, LineStyle, Noise,
+    PatternSource, Rgb, Shading,
 };
 use ukiyoe_core::{Error, Result};
 
@@ -248,6 +248,18 @@ pub struct LineDesc<'py> {
     #[pyo3(attribute)]
     crease_ink: Option<Rgb>,
     #[pyo3(attribute)]
+    hidden_lines: bool,
+    #[pyo3(attribute)]
+    hidden_ink: Option<Rgb>,
+    #[pyo3(attribute)]
+    hidden_opacity: f32,
+    #[pyo3(attribute)]
+    hidden_width_scale: f32,
+    #[pyo3(attribute)]
+    hidden_dash_px: f32,
+    #[pyo3(attribute)]
+    hidden_gap_px: f32,
+    #[pyo3(attribute)]
     brush: Option<TextureDesc<'py>>,
     #[pyo3(attribute)]
     boundaries: bool,
@@ -312,6 +324,14 @@ impl LineDesc<'_> {
                 .brush
                 .map_or(Brush::Ink, |b| Brush::Image(b.into_core())),
             enabled: self.enabled,
+            hidden: HiddenLines {
+                enabled: self.hidden_lines,
+                ink: self.hidden_ink,
+                opacity: self.hidden_opacity,
+                width_scale: self.hidden_width_scale,
+                dash_px: self.hidden_dash_px,
+                gap_px: self.hidden_gap_px,
+            },
         }
     }
 }
@@ -389,7 +409,7 @@ pub fn mat4_from_rows(rows: [f32; 16]) -> Mat4 {
 
 /// One polyline: (object index, (k, 2) float32 points, (m,) uint32 global edge ids, stroke
 /// id, brush origin in pixels, (m,) float32 brush coordinate of each edge's start, (m,) uint8
-/// kind flags of each edge).
+/// kind flags of each edge, whether it is visible (false for a hidden line)).
 pub type PolylineOut<'py> = (
     u32,
     Bound<'py, PyArray2<f32>>,
@@ -398,6 +418,7 @@ pub type PolylineOut<'py> = (
     f32,
     Bound<'py, PyArray1<f32>>,
     Bound<'py, PyArray1<u8>>,
+    bool,
 );
 
 pub fn polylines_out<'py>(
@@ -416,6 +437,7 @@ pub fn polylines_out<'py>(
                 p.arc_origin_px,
                 PyArray1::from_slice(py, &p.edge_arc_px),
                 PyArray1::from_slice(py, &p.edge_kinds),
+                !p.hidden,
             ))
         })
         .collect()

@@ -31,6 +31,9 @@ pub(crate) struct ObjectUniforms {
     pub silhouette_ink: [f32; 4],
     pub boundary_ink: [f32; 4],
     pub crease_ink: [f32; 4],
+    /// Hidden lines: ink with its opacity as alpha; dash and gap lengths (output pixels).
+    pub hidden_ink: [f32; 4],
+    pub hidden_dash_px: [f32; 4],
     /// xyz: world centre, w: world radius.
     pub centre: [f32; 4],
     /// xyz: Σ d̂ s / |d|² over the lights (eq. 10), d from the centre to the light.

@@ -205,6 +205,15 @@ pub(crate) fn object_uniforms(
         silhouette_ink: rgba(object.lines.ink_of(kind::SILHOUETTE)),
         boundary_ink: rgba(object.lines.ink_of(kind::BOUNDARY)),
         crease_ink: rgba(object.lines.ink_of(kind::CREASE)),
+        hidden_ink: {
+            let hidden = &object.lines.hidden;
+            let [r, g, b] = hidden.ink.unwrap_or(object.lines.ink);
+            [r, g, b, hidden.opacity]
+        },
+        hidden_dash_px: {
+            let hidden = &object.lines.hidden;
+            [hidden.dash_px, hidden.gap_px, 0.0, 0.0]
+        },
         centre: object
             .world_centre()
             .extend(object.world_radius())

@@ -50,6 +50,8 @@ pub enum ViewMode {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Edit {
     ToggleKind(LineKind),
+    /// The selected object's hidden lines on / off.
+    ToggleHiddenLines,
     NextObject,
     CycleColour,
     TogglePaper,
@@ -78,6 +80,7 @@ pub const KEY_HELP: &[(&str, &str)] = &[
     ("R", "reset camera (and strokes)"),
     ("F", "fit the scene"),
     ("1 / 2 / 3", "toggle boundary / crease / silhouette lines of the selected object"),
+    ("V", "hidden lines of the selected object on / off (dashed)"),
     ("Tab", "select the next object"),
     (
         "C",
@@ -114,6 +117,7 @@ pub fn action_for_key(key: Key, shift: bool) -> Option<Action> {
             '2' | '@' => edit(Edit::ToggleKind(LineKind::Crease)),
             '3' | '#' => edit(Edit::ToggleKind(LineKind::Silhouette)),
             'c' => edit(Edit::CycleColour),
+            'v' => edit(Edit::ToggleHiddenLines),
             'p' => edit(Edit::TogglePaper),
             'l' => edit(Edit::Step(Setting::LinkDepth, step)),
             ']' => edit(Edit::Step(Setting::LinkDepth, 1)),
@@ -258,6 +262,14 @@ impl Controls {
                 changed
             }
             Edit::CycleColour => self.cycle_colour(scene),
+            Edit::ToggleHiddenLines => match scene.objects.get_mut(self.selected) {
+                Some(object) => {
+                    let hidden = &mut object.lines.hidden.enabled;
+                    *hidden = !*hidden;
+                    true
+                }
+                None => false,
+            },
             Edit::ToggleKind(kind) => self.edit_lines(scene, |p| {
                 let kinds = &mut p.kinds;
                 let flag = match kind {
@@ -494,6 +506,10 @@ mod tests {
         }
         assert_eq!(options.reference_scale, 2.0);
         options.validate().unwrap();
+
+        assert!(!scene.objects[0].lines.hidden.enabled);
+        controls.apply(press('v', false), &mut scene, &mut options);
+        assert!(scene.objects[0].lines.hidden.enabled);
 
         controls.apply(press('d', false), &mut scene, &mut options);
         assert_eq!(controls.view, ViewMode::ReferenceIds);
