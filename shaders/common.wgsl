@@ -37,6 +37,9 @@ struct ObjectUniforms {
     // Hidden lines: ink with its opacity as alpha; xy: dash and gap lengths, output pixels.
     hidden_ink: vec4<f32>,
     hidden_dash_px: vec4<f32>,
+    // Stroke taper: start and end lengths (output pixels, -1 for the brush's own), pressure
+    // curve, minimum width (output pixels).
+    taper: vec4<f32>,
     // xyz: world centre, w: world radius.
     centre: vec4<f32>,
     // xyz: eq. 10's sum over the lights of d̂ s / |d|², d from the centre to the light, so

@@ -64,6 +64,8 @@ struct StrokeOut {
     @location(5) @interpolate(flat) ink: vec4<f32>,
     // Dash and gap lengths (output pixels) of a hidden line; 0 for a visible one.
     @location(6) @interpolate(flat) dash_px: vec2<f32>,
+    // The object's taper (ObjectUniforms.taper).
+    @location(7) @interpolate(flat) taper: vec4<f32>,
 }
 
 @vertex
@@ -76,6 +78,7 @@ fn vs_stroke(in: StrokeIn) -> StrokeOut {
     out.width_px = in.width_px;
     out.brush_px = in.arc_origin_px + in.along_px;
     out.ink = stroke_ink(in.object, in.kind);
+    out.taper = objects[in.object].taper;
     out.dash_px = vec2<f32>(0.0);
     if (in.kind & HIDDEN_STROKE) != 0u {
         out.dash_px = objects[in.object].hidden_dash_px.xy;
@@ -94,11 +97,15 @@ fn fs_stroke(in: StrokeOut) -> @location(0) vec4<f32> {
     var coverage: f32;
     if INK_BRUSH {
         let ink_tile = textureSample(brush_texture, repeat_sampler, vec2<f32>(in.brush_px / (width_px * BRUSH_TILE_WIDTHS), across_v));
-        // Tapered ends: the half-width grows from the tip over the taper.
-        let taper_px = max(min(width_px * TAPER_WIDTHS, length_px * TAPER_FRACTION), 1e-3);
-        let from_end = min(in.along_px, in.length_px - in.along_px);
+        // Tapered ends: the half-width grows from the tip over the taper, along the pressure
+        // curve (a square root unless the style says otherwise), never below the minimum.
+        let own_taper_px = max(min(width_px * TAPER_WIDTHS, length_px * TAPER_FRACTION), 1e-3);
+        let start_px = select(own_taper_px, max(in.taper.x, 1e-3), in.taper.x >= 0.0);
+        let end_px = select(own_taper_px, max(in.taper.y, 1e-3), in.taper.y >= 0.0);
+        let from_tip = clamp(min(in.along_px / start_px, (in.length_px - in.along_px) / end_px), 0.0, 1.0);
+        let curve = select(pow(from_tip, in.taper.z), sqrt(from_tip), in.taper.z == 0.5);
         let pressure = mix(LIGHT_PRESSURE_WIDTH, 1.0, ink_tile.r);
-        let profile = mix(TIP_WIDTH, 1.0, sqrt(clamp(from_end / taper_px, 0.0, 1.0))) * pressure;
+        let profile = max(mix(TIP_WIDTH, 1.0, curve) * pressure, in.taper.w / width_px);
         let body = clamp((profile - abs(in.across)) / edge + 0.5, 0.0, 1.0);
         // Dry brush: the ink runs out towards the end of the stroke, so streaks open up.
         let dryness = mix(0.08, 0.5, along * along);

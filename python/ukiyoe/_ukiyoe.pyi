@@ -111,10 +111,11 @@ _PolylineOut = tuple[
     npt.NDArray[np.float32],
     npt.NDArray[np.uint8],
     bool,
+    npt.NDArray[np.float32],
 ]
 """(object index, (k, 2) float32 points, (m,) uint32 global edge ids, stroke id, brush
 origin, (m,) float32 brush coordinate per edge, (m,) uint8 kind flags per edge, visible:
-False for a hidden line)."""
+False for a hidden line, (k,) float32 width factor per point, empty when it does not vary)."""
 
 _Timings = list[tuple[str, float]]
 """(stage, milliseconds) in pipeline order."""

@@ -78,6 +78,9 @@ class Stroke:
     ``visible`` is False for a hidden line: the occluded part of important edges, drawn
     dashed (``dash_px``: dash and gap lengths) at ``opacity``, for objects whose
     :class:`LineStyle` has ``hidden_lines`` on. Hidden strokes get new ids every frame.
+
+    ``widths_px`` ``(k,) float32`` is the width at each point where the style varies it with
+    depth (``LineStyle.depth_width_factors``), else None (``width_px`` everywhere).
     """
 
     object: int
@@ -92,6 +95,7 @@ class Stroke:
     visible: bool = True
     dash_px: tuple[float, float] | None = None
     opacity: float = 1.0
+    widths_px: np.ndarray | None = None
 
     @property
     def kind(self) -> str | None:
@@ -111,6 +115,11 @@ class Stroke:
             and self.visible == other.visible
             and self.dash_px == other.dash_px
             and self.opacity == other.opacity
+            and (
+                np.array_equal(self.widths_px, other.widths_px)
+                if self.widths_px is not None and other.widths_px is not None
+                else self.widths_px is other.widths_px
+            )
             and np.array_equal(self.points, other.points)
             and np.array_equal(self.edges, other.edges)
             and np.array_equal(self.edge_arc_px, other.edge_arc_px)

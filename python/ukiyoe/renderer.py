@@ -220,13 +220,16 @@ def _scene(scene: Scene, camera: Camera) -> tuple[Any, Any]:
     return _native_view(scene, camera)
 
 
-def strokes_from(
-    scene: Scene,
-    polylines: list[tuple[int, np.ndarray, np.ndarray, int, float, np.ndarray, np.ndarray, bool]],
-) -> tuple[Stroke, ...]:
+NativePolyline = tuple[
+    int, np.ndarray, np.ndarray, int, float, np.ndarray, np.ndarray, bool, np.ndarray
+]
+"""A polyline as the native module gives it (see ``_ukiyoe.pyi``)."""
+
+
+def strokes_from(scene: Scene, polylines: list[NativePolyline]) -> tuple[Stroke, ...]:
     """Native polylines as :class:`Stroke` s carrying their object's stroke width and ink."""
     strokes = []
-    for obj, points, edges, stroke_id, origin, arcs, kinds, visible in polylines:
+    for obj, points, edges, stroke_id, origin, arcs, kinds, visible, factors in polylines:
         lines = scene.objects[obj].lines
         ink, scale = _ink_and_width_scale(lines, kinds)
         dash, opacity = None, 1.0
@@ -234,12 +237,16 @@ def strokes_from(
             ink = cast(RGB, lines.ink if lines.hidden_ink is None else lines.hidden_ink)
             scale *= lines.hidden_width_scale
             dash, opacity = (lines.hidden_dash_px, lines.hidden_gap_px), lines.hidden_opacity
+        width = lines.stroke_width_px * scale
+        widths = None
+        if len(factors):
+            widths = _readonly((factors * np.float32(width)).astype(np.float32))
         strokes.append(
             Stroke(
                 obj,
                 _readonly(points),
                 _readonly(edges),
-                lines.stroke_width_px * scale,
+                width,
                 ink,
                 int(stroke_id),
                 float(origin),
@@ -248,6 +255,7 @@ def strokes_from(
                 bool(visible),
                 dash,
                 opacity,
+                widths,
             )
         )
     return tuple(strokes)

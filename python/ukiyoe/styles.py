@@ -308,6 +308,15 @@ class LineStyle:
       (``hidden_dash_px`` on, ``hidden_gap_px`` off, along the stroke, each [0, 1024]), in
       ``hidden_ink`` (None for ``ink``) at ``hidden_opacity`` [0, 1], ``hidden_width_scale``
       [0, 16] times as wide as a visible stroke of their kind.
+    - ``depth_width_factors``: factors on the width at the object's nearest and farthest
+      depth from the camera, each [0, 16], linearly between and point by point along each
+      stroke (``Stroke.widths_px``); e.g. ``(1.4, 0.6)`` draws nearer lines thicker.
+      ``(1, 1)`` is off.
+    - ``taper_start_px``, ``taper_end_px``: taper lengths at each end of a stroke, [0, 4096]
+      output pixels; None for the brush's own (five stroke widths, at most 35 % of the
+      stroke). ``taper_curve``: how the half-width grows from the tip, as (distance / taper
+      length) to this power, [0.05, 8] (0.5, a square root; 1 a straight wedge).
+      ``min_width_px``: the narrowest a stroke gets, tips included, [0, 1024].
     """
 
     ink: ColourLike = (0.08, 0.07, 0.07)
@@ -336,6 +345,11 @@ class LineStyle:
     hidden_width_scale: float = 0.6
     hidden_dash_px: float = 6.0
     hidden_gap_px: float = 4.0
+    depth_width_factors: tuple[float, float] = (1.0, 1.0)
+    taper_start_px: float | None = None
+    taper_end_px: float | None = None
+    taper_curve: float = 0.5
+    min_width_px: float = 0.0
 
     def __post_init__(self) -> None:
         ink = rgb(self.ink, "ink")
@@ -352,12 +366,21 @@ class LineStyle:
             "hidden_width_scale",
             "hidden_dash_px",
             "hidden_gap_px",
+            "taper_curve",
+            "min_width_px",
             "crease_angle_deg",
             "max_link_angle_deg",
             "min_length_px",
             "scale_limit",
         ):
             _set(self, name, _number(name, getattr(self, name)))
+        for name in ("taper_start_px", "taper_end_px"):
+            if getattr(self, name) is not None:
+                _set(self, name, _number(name, getattr(self, name)))
+        near, far = _numbers(
+            "depth_width_factors", self.depth_width_factors, "2 numbers (near, far)", (2,)
+        ).tolist()
+        _set(self, "depth_width_factors", (float(near), float(far)))
         for name in ("search_width_px", "max_misses", "link_depth"):
             _set(self, name, _count(name, getattr(self, name)))
         for name in ("boundaries", "creases", "silhouettes", "enabled", "hidden_lines"):

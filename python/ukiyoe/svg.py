@@ -65,9 +65,16 @@ def _layer(stroke: Stroke) -> str:
     return stroke.kind or "lines"
 
 
+def _width(stroke: Stroke) -> float:
+    """An SVG path has one width: a stroke whose width varies with depth takes its median."""
+    if stroke.widths_px is None:
+        return stroke.width_px
+    return round(float(np.median(stroke.widths_px)), 2)
+
+
 def _paths(strokes: Iterable[Stroke]) -> list[PlotPath]:
     return [
-        PlotPath(s.points, (s.id,), s.object, _layer(s), s.width_px, s.ink, s.dash_px, s.opacity)
+        PlotPath(s.points, (s.id,), s.object, _layer(s), _width(s), s.ink, s.dash_px, s.opacity)
         for s in strokes
         if len(s.points)
     ]

@@ -11,6 +11,7 @@ window title, with fps and per-stage timings):
 R / F                reset the camera / fit the scene
 1 / 2 / 3            toggle boundary / crease / silhouette lines (selected object)
 V                    hidden lines of the selected object on / off (dashed)
+Z                    width by depth of the selected object on / off (nearer thicker)
 Tab                  select the next object
 C                    cycle its colour: flat, pattern, Bokashi 1, Bokashi 2 Gouraud,
                      Bokashi 2 Phong

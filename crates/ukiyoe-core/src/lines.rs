@@ -3,7 +3,9 @@
 
 use std::time::Instant;
 
-use crate::camera::{Camera, PixelGrid, Projector};
+use glam::Vec3;
+
+use crate::camera::{Camera, PixelGrid, Projection, Projector};
 use crate::error::{Error, Result};
 use crate::frame::{ms_since, Timings};
 use crate::hidden::{arc_at_edges, hidden_polylines};
@@ -288,6 +290,81 @@ pub fn assign_edge_kinds(polylines: &mut [Polyline], edges: &[ObjectEdges]) {
     }
 }
 
+/// Gives each polyline of an object whose stroke weight varies with depth (see
+/// [`crate::style::StrokeWeight::depth_factors`]) its per-point width factors: the view depth
+/// of each point, interpolated along its edge as the projection does (1 / depth linearly on
+/// screen for a perspective camera), placed between the object's nearest and farthest depth.
+/// `polylines` are in `output` pixels.
+pub fn assign_depth_widths(
+    scene: &Scene,
+    camera: &Camera,
+    edges: &[ObjectEdges],
+    output: PixelGrid,
+    polylines: &mut [Polyline],
+) {
+    let forward = (camera.target - camera.eye).normalize_or_zero();
+    let perspective = matches!(camera.projection, Projection::Perspective { .. });
+    for p in polylines {
+        let (Some(object), Some(e)) = (
+            scene.objects.get(p.object as usize),
+            edges.iter().find(|e| e.object == p.object),
+        ) else {
+            continue;
+        };
+        let weight = &object.lines.weight;
+        if !weight.by_depth() {
+            continue;
+        }
+        let depth_of = |world: Vec3| (world - camera.eye).dot(forward);
+        let centre = depth_of(object.world_centre());
+        let radius = object.world_radius().max(f32::MIN_POSITIVE);
+        let [near_factor, far_factor] = weight.depth_factors;
+        let factor = |depth: f32| {
+            let t = ((depth - (centre - radius)) / (2.0 * radius)).clamp(0.0, 1.0);
+            near_factor + (far_factor - near_factor) * t
+        };
+        let projector = Projector::new(camera, object.transform, output);
+        let positions = object.mesh.positions();
+        let graph = object.mesh.edges().edges();
+        let mut factors = vec![factor(centre); p.points.len()];
+        for (&id, span) in p.edges.iter().zip(&p.edge_spans) {
+            let local = id.wrapping_sub(e.id_offset).wrapping_sub(1);
+            let Some(edge) = graph.get(local as usize) else {
+                continue;
+            };
+            let ends = edge.v.map(|v| {
+                let position = positions[v as usize];
+                let world = object.transform.transform_point3(position);
+                Some((
+                    projector.project_point(position)?.truncate(),
+                    depth_of(world),
+                ))
+            });
+            let [Some((a, da)), Some((b, db))] = ends else {
+                continue;
+            };
+            let length_sq = a.distance_squared(b);
+            for j in span[0].min(span[1])..=span[0].max(span[1]) {
+                let Some(q) = p.points.get(j as usize) else {
+                    continue;
+                };
+                let t = if length_sq > 0.0 {
+                    ((*q - a).dot(b - a) / length_sq).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                let depth = if perspective && da > 0.0 && db > 0.0 {
+                    1.0 / ((1.0 - t) / da + t / db)
+                } else {
+                    da + (db - da) * t
+                };
+                factors[j as usize] = factor(depth);
+            }
+        }
+        p.width_factors = factors;
+    }
+}
+
 /// The whole analysis of a reference image `ids` rendered from `scene` and `camera` with the
 /// ids of `edges` (from [`scene_important_edges`]), for an output image of `output` pixels.
 ///
@@ -388,6 +465,7 @@ pub fn analyse(
     timings.hidden = ms_since(start);
 
     let start = Instant::now();
+    assign_depth_widths(scene, camera, edges, output, &mut polylines);
     // Already in output pixels.
     let mut strips = line_strips(scene, &polylines, output, output);
     keep_drawn(&mut polylines, &mut strips);

@@ -42,6 +42,9 @@ pub struct Polyline {
     pub min_length_offset_px: f32,
     /// A hidden line: a chain of the occluded parts of edges (see [`crate::hidden`]).
     pub hidden: bool,
+    /// Per point: the factor on the stroke width for its depth (empty: 1 everywhere; see
+    /// [`crate::style::StrokeWeight::depth_factors`]).
+    pub width_factors: Vec<f32>,
 }
 
 impl Polyline {
@@ -63,6 +66,7 @@ impl Polyline {
         );
         self.edge_arc_px.clear();
         self.edge_kinds.clear();
+        self.width_factors.clear();
     }
 
     /// The same path travelled the other way (brush coordinates are left to the chain memory).
@@ -80,6 +84,7 @@ impl Polyline {
         }
         self.edge_arc_px.clear();
         self.edge_kinds.reverse();
+        self.width_factors.reverse();
     }
 }
 

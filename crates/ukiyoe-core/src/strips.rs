@@ -143,6 +143,13 @@ pub fn build_strips(
         };
         let n = points.len();
         for i in 0..n {
+            let factor = polyline
+                .width_factors
+                .get(path.input_of[i])
+                .copied()
+                .filter(|f| f.is_finite())
+                .unwrap_or(1.0);
+            let width = width * factor.max(0.0);
             let (rib, f) = rib(points, i, limit);
             let offset = rib * (0.5 * width * f);
             for (position, across) in [(points[i] + offset, -1.0), (points[i] - offset, 1.0)] {
@@ -183,9 +190,13 @@ pub struct StrokePath {
     /// The finite, distinct input points, and per input point the one it fell on.
     distinct: Vec<Vec2>,
     distinct_of: Vec<usize>,
-    /// Per distinct point: whether it is kept after merging, and its arc length.
+    /// Per distinct point: whether it is kept after merging, its arc length and the first
+    /// input point on it.
     kept: Vec<bool>,
     distinct_arc: Vec<f32>,
+    distinct_input: Vec<usize>,
+    /// Per point of `points`: the input point it is.
+    input_of: Vec<usize>,
 }
 
 impl StrokePath {
@@ -203,7 +214,8 @@ impl StrokePath {
     fn build(&mut self, input: impl Iterator<Item = Vec2>, min_segment_px: f32) {
         self.distinct.clear();
         self.distinct_of.clear();
-        for q in input {
+        self.distinct_input.clear();
+        for (j, q) in input.enumerate() {
             if q.is_finite()
                 && self
                     .distinct
@@ -211,12 +223,14 @@ impl StrokePath {
                     .is_none_or(|l| l.distance_squared(q) > SAME_POINT_PX * SAME_POINT_PX)
             {
                 self.distinct.push(q);
+                self.distinct_input.push(j);
             }
             self.distinct_of.push(self.distinct.len().saturating_sub(1));
         }
         merge_short_segments(&self.distinct, min_segment_px, &mut self.kept);
         self.points.clear();
         self.along.clear();
+        self.input_of.clear();
         self.distinct_arc.clear();
         // Arc length at every distinct point, merged ones placed after their kept point.
         let all = &self.distinct;
@@ -229,6 +243,7 @@ impl StrokePath {
                 }
                 last_kept = Some(i);
                 self.points.push(q);
+                self.input_of.push(self.distinct_input[i]);
                 self.along.push(total);
                 self.distinct_arc.push(total);
             } else {
@@ -616,5 +631,30 @@ mod tests {
                 .iter()
                 .all(|v| v.width_px == width && v.kind == u32::from(dominant)));
         }
+    }
+
+    #[test]
+    fn a_stroke_is_as_wide_at_each_point_as_its_depth_factor_asks() {
+        let grid = PixelGrid {
+            width: 64,
+            height: 64,
+        };
+        let mut line = polyline(0, &[(4.0, 4.0), (24.0, 4.0), (44.0, 4.0)]);
+        line.width_factors = vec![2.0, 1.0, 0.5];
+        let strips = build_strips(
+            std::slice::from_ref(&line),
+            grid,
+            grid,
+            &[params(3.0, 0.0, 3.0)],
+        );
+        let widths: Vec<f32> = strips
+            .vertices
+            .iter()
+            .step_by(2)
+            .map(|v| v.width_px)
+            .collect();
+        assert_eq!(widths, vec![6.0, 3.0, 1.5]);
+        assert_eq!(rib_at(&strips, 0).length(), 6.0);
+        assert_eq!(rib_at(&strips, 2).length(), 1.5);
     }
 }

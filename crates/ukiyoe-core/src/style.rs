@@ -255,6 +255,59 @@ impl Default for HiddenLines {
     }
 }
 
+/// How a stroke's width varies across the scene and along the stroke.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StrokeWeight {
+    /// Factors on the width at the object's nearest and farthest view depth (its bounding
+    /// sphere), linearly between and per point along each stroke: e.g. `[1.4, 0.6]` draws
+    /// nearer lines thicker. `[1, 1]` (the default) is off.
+    pub depth_factors: [f32; 2],
+    /// Taper lengths at the stroke's start and end (output pixels); `None` for the brush's
+    /// own: five stroke widths, at most 35 % of the stroke.
+    pub taper_start_px: Option<f32>,
+    pub taper_end_px: Option<f32>,
+    /// The taper's pressure curve: the half-width grows from the tip as (distance / taper
+    /// length) to this power (0.5, a square root, by default).
+    pub taper_curve: f32,
+    /// The narrowest the stroke gets, tips included (output pixels).
+    pub min_width_px: f32,
+}
+
+impl Default for StrokeWeight {
+    fn default() -> Self {
+        Self {
+            depth_factors: [1.0, 1.0],
+            taper_start_px: None,
+            taper_end_px: None,
+            taper_curve: 0.5,
+            min_width_px: 0.0,
+        }
+    }
+}
+
+impl StrokeWeight {
+    /// Whether the width varies with depth.
+    pub fn by_depth(&self) -> bool {
+        self.depth_factors != [1.0, 1.0]
+    }
+
+    fn validate(&self) -> Result<()> {
+        for f in self.depth_factors {
+            check_range("depth_width_factors", f, 0.0, 16.0)?;
+        }
+        for (name, taper) in [
+            ("taper_start_px", self.taper_start_px),
+            ("taper_end_px", self.taper_end_px),
+        ] {
+            if let Some(px) = taper {
+                check_range(name, px, 0.0, 4096.0)?;
+            }
+        }
+        check_range("taper_curve", self.taper_curve, 0.05, 8.0)?;
+        check_range("min_width_px", self.min_width_px, 0.0, 1024.0)
+    }
+}
+
 /// An object's keyblock: line parameters, ink colour and brush.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LineStyle {
@@ -266,6 +319,7 @@ pub struct LineStyle {
     /// False draws no lines for this object.
     pub enabled: bool,
     pub hidden: HiddenLines,
+    pub weight: StrokeWeight,
 }
 
 impl Default for LineStyle {
@@ -277,6 +331,7 @@ impl Default for LineStyle {
             brush: Brush::Ink,
             enabled: true,
             hidden: HiddenLines::default(),
+            weight: StrokeWeight::default(),
         }
     }
 }
@@ -304,7 +359,7 @@ impl LineStyle {
         check_range("hidden_width_scale", hidden.width_scale, 0.0, 16.0)?;
         check_range("hidden_dash_px", hidden.dash_px, 0.0, 1024.0)?;
         check_range("hidden_gap_px", hidden.gap_px, 0.0, 1024.0)?;
-        Ok(())
+        self.weight.validate()
     }
 
     /// The ink of a stroke of kind `kind` (a [`crate::important::kind`] bit; the style's ink

@@ -12,7 +12,7 @@ use ukiyoe_core::params::{EdgeKindSwitches, KindWidths, LineParams};
 use ukiyoe_core::scene::{Light, Object, Scene};
 use ukiyoe_core::style::{
     Brush, BuiltinPattern, ColourStyle, Fill, HiddenLines, Image, KindInks, LineStyle, Noise,
-    PatternSource, Rgb, Shading,
+    PatternSource, Rgb, Shading, StrokeWeight,
 };
 use ukiyoe_core::{Error, Result};
 
@@ -260,6 +260,16 @@ pub struct LineDesc<'py> {
     #[pyo3(attribute)]
     hidden_gap_px: f32,
     #[pyo3(attribute)]
+    depth_width_factors: (f32, f32),
+    #[pyo3(attribute)]
+    taper_start_px: Option<f32>,
+    #[pyo3(attribute)]
+    taper_end_px: Option<f32>,
+    #[pyo3(attribute)]
+    taper_curve: f32,
+    #[pyo3(attribute)]
+    min_width_px: f32,
+    #[pyo3(attribute)]
     brush: Option<TextureDesc<'py>>,
     #[pyo3(attribute)]
     boundaries: bool,
@@ -331,6 +341,13 @@ impl LineDesc<'_> {
                 width_scale: self.hidden_width_scale,
                 dash_px: self.hidden_dash_px,
                 gap_px: self.hidden_gap_px,
+            },
+            weight: StrokeWeight {
+                depth_factors: [self.depth_width_factors.0, self.depth_width_factors.1],
+                taper_start_px: self.taper_start_px,
+                taper_end_px: self.taper_end_px,
+                taper_curve: self.taper_curve,
+                min_width_px: self.min_width_px,
             },
         }
     }
@@ -409,7 +426,8 @@ pub fn mat4_from_rows(rows: [f32; 16]) -> Mat4 {
 
 /// One polyline: (object index, (k, 2) float32 points, (m,) uint32 global edge ids, stroke
 /// id, brush origin in pixels, (m,) float32 brush coordinate of each edge's start, (m,) uint8
-/// kind flags of each edge, whether it is visible (false for a hidden line)).
+/// kind flags of each edge, whether it is visible (false for a hidden line), (k,) float32
+/// width factor of each point for its depth, empty when the width does not vary).
 pub type PolylineOut<'py> = (
     u32,
     Bound<'py, PyArray2<f32>>,
@@ -419,6 +437,7 @@ pub type PolylineOut<'py> = (
     Bound<'py, PyArray1<f32>>,
     Bound<'py, PyArray1<u8>>,
     bool,
+    Bound<'py, PyArray1<f32>>,
 );
 
 pub fn polylines_out<'py>(
@@ -438,6 +457,7 @@ pub fn polylines_out<'py>(
                 PyArray1::from_slice(py, &p.edge_arc_px),
                 PyArray1::from_slice(py, &p.edge_kinds),
                 !p.hidden,
+                PyArray1::from_slice(py, &p.width_factors),
             ))
         })
         .collect()

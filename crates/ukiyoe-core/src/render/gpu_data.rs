@@ -34,6 +34,9 @@ pub(crate) struct ObjectUniforms {
     /// Hidden lines: ink with its opacity as alpha; dash and gap lengths (output pixels).
     pub hidden_ink: [f32; 4],
     pub hidden_dash_px: [f32; 4],
+    /// The stroke taper: start and end lengths (output pixels, −1 for the brush's own),
+    /// pressure curve, minimum width (output pixels).
+    pub taper: [f32; 4],
     /// xyz: world centre, w: world radius.
     pub centre: [f32; 4],
     /// xyz: Σ d̂ s / |d|² over the lights (eq. 10), d from the centre to the light.

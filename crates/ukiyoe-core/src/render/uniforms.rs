@@ -210,6 +210,15 @@ pub(crate) fn object_uniforms(
             let [r, g, b] = hidden.ink.unwrap_or(object.lines.ink);
             [r, g, b, hidden.opacity]
         },
+        taper: {
+            let weight = &object.lines.weight;
+            [
+                weight.taper_start_px.unwrap_or(-1.0),
+                weight.taper_end_px.unwrap_or(-1.0),
+                weight.taper_curve,
+                weight.min_width_px,
+            ]
+        },
         hidden_dash_px: {
             let hidden = &object.lines.hidden;
             [hidden.dash_px, hidden.gap_px, 0.0, 0.0]

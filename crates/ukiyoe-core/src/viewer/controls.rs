@@ -52,6 +52,8 @@ pub enum Edit {
     ToggleKind(LineKind),
     /// The selected object's hidden lines on / off.
     ToggleHiddenLines,
+    /// The selected object's width by depth on ([`DEPTH_WIDTHS`]) / off.
+    ToggleDepthWidth,
     NextObject,
     CycleColour,
     TogglePaper,
@@ -81,6 +83,7 @@ pub const KEY_HELP: &[(&str, &str)] = &[
     ("F", "fit the scene"),
     ("1 / 2 / 3", "toggle boundary / crease / silhouette lines of the selected object"),
     ("V", "hidden lines of the selected object on / off (dashed)"),
+    ("Z", "width by depth of the selected object on / off (nearer thicker)"),
     ("Tab", "select the next object"),
     (
         "C",
@@ -100,6 +103,9 @@ pub const KEY_HELP: &[(&str, &str)] = &[
     ("Esc / Q", "quit"),
 ];
 
+/// The width factors at the nearest and farthest depth that Z turns on.
+pub const DEPTH_WIDTHS: [f32; 2] = [1.5, 0.5];
+
 /// The action bound to `key`, with Shift held or not.
 pub fn action_for_key(key: Key, shift: bool) -> Option<Action> {
     let step = if shift { -1 } else { 1 };
@@ -118,6 +124,7 @@ pub fn action_for_key(key: Key, shift: bool) -> Option<Action> {
             '3' | '#' => edit(Edit::ToggleKind(LineKind::Silhouette)),
             'c' => edit(Edit::CycleColour),
             'v' => edit(Edit::ToggleHiddenLines),
+            'z' => edit(Edit::ToggleDepthWidth),
             'p' => edit(Edit::TogglePaper),
             'l' => edit(Edit::Step(Setting::LinkDepth, step)),
             ']' => edit(Edit::Step(Setting::LinkDepth, 1)),
@@ -262,6 +269,18 @@ impl Controls {
                 changed
             }
             Edit::CycleColour => self.cycle_colour(scene),
+            Edit::ToggleDepthWidth => match scene.objects.get_mut(self.selected) {
+                Some(object) => {
+                    let weight = &mut object.lines.weight;
+                    weight.depth_factors = if weight.by_depth() {
+                        [1.0, 1.0]
+                    } else {
+                        DEPTH_WIDTHS
+                    };
+                    true
+                }
+                None => false,
+            },
             Edit::ToggleHiddenLines => match scene.objects.get_mut(self.selected) {
                 Some(object) => {
                     let hidden = &mut object.lines.hidden.enabled;
@@ -419,7 +438,9 @@ mod tests {
         assert_eq!(press('2', false), Edit::ToggleKind(LineKind::Crease));
         assert_eq!(press('d', false), Edit::ToggleView(ViewMode::ReferenceIds));
         assert_eq!(press('t', false), Edit::ToggleView(ViewMode::PolylinesOnly));
-        assert_eq!(action_for_key(Key::Char('z'), false), None);
+        assert_eq!(press('v', false), Edit::ToggleHiddenLines);
+        assert_eq!(press('z', false), Edit::ToggleDepthWidth);
+        assert_eq!(action_for_key(Key::Char('x'), false), None);
     }
 
     #[test]
@@ -510,6 +531,10 @@ mod tests {
         assert!(!scene.objects[0].lines.hidden.enabled);
         controls.apply(press('v', false), &mut scene, &mut options);
         assert!(scene.objects[0].lines.hidden.enabled);
+        controls.apply(press('z', false), &mut scene, &mut options);
+        assert_eq!(scene.objects[0].lines.weight.depth_factors, DEPTH_WIDTHS);
+        controls.apply(press('z', false), &mut scene, &mut options);
+        assert!(!scene.objects[0].lines.weight.by_depth());
 
         controls.apply(press('d', false), &mut scene, &mut options);
         assert_eq!(controls.view, ViewMode::ReferenceIds);
