@@ -134,6 +134,24 @@ def test_render_svg_for_plotters_reports_the_pen_travel(
     assert [g.get("id") for g in layers] == ["object-0"]
 
 
+def test_render_line_settings_and_hidden_lines(
+    gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Path
+) -> None:
+    out, svg = tmp_path / "lines.png", tmp_path / "lines.svg"
+    result = _run(
+        "render", str(cube_obj), "-o", str(out), "--size", "320x180", "--svg", str(svg),
+        "--hidden-lines", "--line", "silhouette_width_scale=2", "--line", "crease_ink=#0000ff",
+        "--line", "depth_width_factors=1.5,0.5",
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    text = svg.read_text()
+    assert 'id="object-0-hidden"' in text and "stroke-dasharray" in text
+    assert 'stroke="rgb(0,0,255)"' in text
+    plain = tmp_path / "plain.png"
+    assert _run("render", str(cube_obj), "-o", str(plain), "--size", "320x180").returncode == 0
+    assert not np.array_equal(np.asarray(Image.open(out)), np.asarray(Image.open(plain)))
+
+
 def test_render_styles_differ(gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Path) -> None:
     images = []
     for style in ("edo", "ink-only"):
@@ -253,6 +271,10 @@ def test_info_names_the_adapter(gpu: ue.AdapterInfo) -> None:
         (["render", "{cube}", "-o", "x.png", "--elevation", "nan"], "--elevation"),
         (["render", "{cube}", "-o", "x.pdq"], "image file"),
         (["render", "{cube}", "-o", "x.png", "--svg", "x.txt"], "--svg"),
+        (["render", "{cube}", "-o", "x.png", "--line", "colour=1"], "NAME=VALUE"),
+        (["render", "{cube}", "-o", "x.png", "--line", "crease_ink"], "NAME=VALUE"),
+        (["render", "{cube}", "-o", "x.png", "--line", "taper_curve=0"], "taper_curve"),
+        (["turntable", "{cube}", "-o", "x.gif", "--line", "ink=#zz"], "ink"),
         (["render", "{cube}"], "-o/--output"),
         (["turntable", "{cube}", "-o", "x.avi"], ".gif or .mp4"),
         (["turntable", "{cube}", "-o", "x.gif", "--frames", "0"], "--frames"),

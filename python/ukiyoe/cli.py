@@ -6,6 +6,7 @@
     ukiyoe demo [-o ukiyoe-demo.png] [--size 1280x720]
     ukiyoe render MODEL -o out.png [--size 1280x720] [--svg out.svg] [--svg-merge] [--svg-order]
                   [--azimuth 30] [--elevation 20] [--style edo|night|ink-only] [--reference-scale 1]
+                  [--hidden-lines] [--line NAME=VALUE ...]
     ukiyoe turntable MODEL -o out.gif|out.mp4 [--frames 120] [--size 640x360] [--fps 30]
     ukiyoe view MODEL [--size 1280x720] [--frames N] [--screenshot shot.png] [--no-vsync]
     ukiyoe bench [MODEL ...] [--size 1280x720] [--frames 30]
@@ -138,6 +139,33 @@ def _words(text: str) -> tuple[str, ...]:
     return tuple(w.strip() for w in text.split(",") if w.strip())
 
 
+def _line_setting(text: str) -> tuple[str, object]:
+    """``NAME=VALUE`` for a field of :class:`LineStyle`: ``none``, ``true``/``false``, a
+    number, numbers separated by commas, or a colour (``#rrggbb``)."""
+    import dataclasses
+
+    from .styles import LineStyle
+
+    names = [f.name for f in dataclasses.fields(LineStyle) if f.name != "brush"]
+    name, equals, raw = text.partition("=")
+    name = name.strip().replace("-", "_")
+    if not equals or name not in names:
+        raise argparse.ArgumentTypeError(
+            f"expected NAME=VALUE with NAME one of {', '.join(names)}, got {text!r}"
+        )
+    raw = raw.strip()
+    value: object
+    if raw.lower() in ("none", "true", "false"):
+        value = {"none": None, "true": True, "false": False}[raw.lower()]
+    else:
+        try:
+            numbers = [float(v) if "." in v or "e" in v.lower() else int(v) for v in raw.split(",")]
+            value = numbers[0] if len(numbers) == 1 else tuple(numbers)
+        except ValueError:
+            value = raw
+    return name, value
+
+
 def _parser() -> argparse.ArgumentParser:
     from .styles import Preset
 
@@ -170,6 +198,15 @@ def _parser() -> argparse.ArgumentParser:
         command.add_argument("--reference-scale", type=_number(*REFERENCE_SCALES), default=1.0)
         command.add_argument(
             "--hidden-lines", action="store_true", help="also draw the hidden lines, dashed"
+        )
+        command.add_argument(
+            "--line",
+            type=_line_setting,
+            action="append",
+            default=[],
+            metavar="NAME=VALUE",
+            help="set a LineStyle field of every object, e.g. silhouette_width_scale=1.5, "
+            "crease_ink=#4a4a4a, depth_width_factors=1.5,0.5 (repeatable)",
         )
 
     render = command("render", "render one model to an image")
@@ -252,6 +289,8 @@ def _validate(args: argparse.Namespace) -> None:
     outputs: list[tuple[str, Path]] = []
     if command in ("render", "turntable", "view"):
         _check_model(args.model, "MODEL")
+    if command in ("render", "turntable"):
+        _check_line_settings(args)
     if command == "bench":
         for model in args.models:
             _check_model(model, "MODEL")
@@ -269,6 +308,23 @@ def _validate(args: argparse.Namespace) -> None:
         _check_output(args.screenshot, "--screenshot", (".png",), "a PNG file")
         outputs.append(("--screenshot", args.screenshot))
     _check_distinct(outputs, getattr(args, "model", None))
+
+
+def _check_line_settings(args: argparse.Namespace) -> None:
+    """The --line settings (with --hidden-lines) make a valid LineStyle."""
+    from .styles import LineStyle
+
+    try:
+        LineStyle(**_line_fields(args))
+    except (TypeError, ValueError) as error:
+        raise _UsageError(f"argument --line: {error}") from None
+
+
+def _line_fields(args: argparse.Namespace) -> dict[str, object]:
+    fields = dict(args.line)
+    if args.hidden_lines:
+        fields["hidden_lines"] = True
+    return fields
 
 
 def _check_model(path: Path, option: str) -> None:
@@ -488,9 +544,10 @@ def _model_scene(args: argparse.Namespace):  # type: ignore[no-untyped-def]
 
     preset = Preset.from_name(args.style)
     scene = Scene.from_model(args.model, preset)
-    if args.hidden_lines:
+    fields = _line_fields(args)
+    if fields:
         for obj in scene.objects:
-            obj.lines = dataclasses.replace(obj.lines, hidden_lines=True)
+            obj.lines = dataclasses.replace(obj.lines, **fields)  # type: ignore[arg-type]
     return scene, preset
 
 
