@@ -12,6 +12,8 @@ R / F                reset the camera / fit the scene
 1 / 2 / 3            toggle boundary / crease / silhouette lines (selected object)
 V                    hidden lines of the selected object on / off (dashed)
 Z                    width by depth of the selected object on / off (nearer thicker)
+K, Shift+K           taper length + / - 5 px (below 0: the brush's own)
+N, Shift+N           minimum stroke width + / - 0.5 px
 Tab                  select the next object
 C                    cycle its colour: flat, pattern, Bokashi 1, Bokashi 2 Gouraud,
                      Bokashi 2 Phong

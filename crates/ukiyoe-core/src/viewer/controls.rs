@@ -4,7 +4,7 @@
 use crate::frame::RenderOptions;
 use crate::params::{LineParams, MAX_LINK_DEPTH, MAX_MISSES, MAX_SEARCH_WIDTH_PX};
 use crate::scene::Scene;
-use crate::style::{BuiltinPattern, Fill, PatternSource, Rgb, Shading};
+use crate::style::{BuiltinPattern, Fill, PatternSource, Rgb, Shading, StrokeWeight};
 
 /// A key press, independent of the windowing library.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -54,6 +54,11 @@ pub enum Edit {
     ToggleHiddenLines,
     /// The selected object's width by depth on ([`DEPTH_WIDTHS`]) / off.
     ToggleDepthWidth,
+    /// Steps the selected object's taper lengths (both ends) by +1 or −1 of [`TAPER_STEP_PX`];
+    /// below 0 it is the brush's own again.
+    StepTaper(i32),
+    /// Steps the selected object's minimum stroke width by +1 or −1 of [`MIN_WIDTH_STEP_PX`].
+    StepMinWidth(i32),
     NextObject,
     CycleColour,
     TogglePaper,
@@ -84,6 +89,8 @@ pub const KEY_HELP: &[(&str, &str)] = &[
     ("1 / 2 / 3", "toggle boundary / crease / silhouette lines of the selected object"),
     ("V", "hidden lines of the selected object on / off (dashed)"),
     ("Z", "width by depth of the selected object on / off (nearer thicker)"),
+    ("K / Shift+K", "taper length + / − 5 px (below 0: the brush's own)"),
+    ("N / Shift+N", "minimum stroke width + / − 0.5 px"),
     ("Tab", "select the next object"),
     (
         "C",
@@ -106,6 +113,14 @@ pub const KEY_HELP: &[(&str, &str)] = &[
 /// The width factors at the nearest and farthest depth that Z turns on.
 pub const DEPTH_WIDTHS: [f32; 2] = [1.5, 0.5];
 
+/// K's step of the taper lengths, and their largest (output pixels).
+pub const TAPER_STEP_PX: f32 = 5.0;
+const MAX_TAPER_PX: f32 = 200.0;
+
+/// N's step of the minimum stroke width, and its largest (output pixels).
+pub const MIN_WIDTH_STEP_PX: f32 = 0.5;
+const MAX_MIN_WIDTH_PX: f32 = 16.0;
+
 /// The action bound to `key`, with Shift held or not.
 pub fn action_for_key(key: Key, shift: bool) -> Option<Action> {
     let step = if shift { -1 } else { 1 };
@@ -125,6 +140,8 @@ pub fn action_for_key(key: Key, shift: bool) -> Option<Action> {
             'c' => edit(Edit::CycleColour),
             'v' => edit(Edit::ToggleHiddenLines),
             'z' => edit(Edit::ToggleDepthWidth),
+            'k' => edit(Edit::StepTaper(step)),
+            'n' => edit(Edit::StepMinWidth(step)),
             'p' => edit(Edit::TogglePaper),
             'l' => edit(Edit::Step(Setting::LinkDepth, step)),
             ']' => edit(Edit::Step(Setting::LinkDepth, 1)),
@@ -269,6 +286,16 @@ impl Controls {
                 changed
             }
             Edit::CycleColour => self.cycle_colour(scene),
+            Edit::StepTaper(step) => self.edit_weight(scene, |w| {
+                let next = w.taper_start_px.unwrap_or(0.0) + TAPER_STEP_PX * step as f32;
+                let taper = (next >= 0.0).then_some(next.min(MAX_TAPER_PX));
+                w.taper_start_px = taper;
+                w.taper_end_px = taper;
+            }),
+            Edit::StepMinWidth(step) => self.edit_weight(scene, |w| {
+                w.min_width_px =
+                    (w.min_width_px + MIN_WIDTH_STEP_PX * step as f32).clamp(0.0, MAX_MIN_WIDTH_PX);
+            }),
             Edit::ToggleDepthWidth => match scene.objects.get_mut(self.selected) {
                 Some(object) => {
                     let weight = &mut object.lines.weight;
@@ -310,6 +337,15 @@ impl Controls {
         let before = object.lines.params;
         change(&mut object.lines.params);
         before != object.lines.params
+    }
+
+    fn edit_weight(&self, scene: &mut Scene, change: impl FnOnce(&mut StrokeWeight)) -> bool {
+        let Some(object) = scene.objects.get_mut(self.selected) else {
+            return false;
+        };
+        let before = object.lines.weight;
+        change(&mut object.lines.weight);
+        before != object.lines.weight
     }
 
     fn cycle_colour(&self, scene: &mut Scene) -> bool {
@@ -535,6 +571,19 @@ mod tests {
         assert_eq!(scene.objects[0].lines.weight.depth_factors, DEPTH_WIDTHS);
         controls.apply(press('z', false), &mut scene, &mut options);
         assert!(!scene.objects[0].lines.weight.by_depth());
+        controls.apply(press('k', false), &mut scene, &mut options);
+        controls.apply(press('k', false), &mut scene, &mut options);
+        assert_eq!(scene.objects[0].lines.weight.taper_end_px, Some(10.0));
+        for _ in 0..3 {
+            controls.apply(press('k', true), &mut scene, &mut options);
+        }
+        assert_eq!(scene.objects[0].lines.weight.taper_start_px, None);
+        controls.apply(press('n', false), &mut scene, &mut options);
+        assert_eq!(
+            scene.objects[0].lines.weight.min_width_px,
+            MIN_WIDTH_STEP_PX
+        );
+        scene.objects[0].lines.validate().unwrap();
 
         controls.apply(press('d', false), &mut scene, &mut options);
         assert_eq!(controls.view, ViewMode::ReferenceIds);
