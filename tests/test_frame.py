@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import io
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -9,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import ukiyoe as ue
+from conftest import SMALL, cube_camera, cube_scene
 from PIL import Image
 
 SVG = "{http://www.w3.org/2000/svg}"
@@ -176,3 +178,35 @@ def test_merging_joins_strokes_that_touch_end_to_end_and_ordering_cuts_travel() 
     root = ET.fromstring(_frame(strokes).to_svg(merge=True, order=True))
     first = root.findall(f".//{SVG}path")[0]
     assert first.get("data-strokes") is not None and first.get("d", "").startswith("M0,0")
+
+
+def test_an_outline_is_the_stroke_as_wide_as_it_is_drawn_narrowing_over_its_taper() -> None:
+    from ukiyoe.svg import TIP_WIDTH, outline
+
+    points = np.array([[0.0, 0.0], [100.0, 0.0]], dtype=np.float32)
+    stroke = ue.Stroke(0, points, np.array([1], np.uint32), 4.0, (0.0, 0.0, 0.0), 1)
+    flat = outline(stroke)
+    # No taper: a 100 x 4 rectangle.
+    assert flat.shape == (4, 2) and np.allclose(np.abs(flat[:, 1]), 2.0)
+    tapered = outline(dataclasses.replace(stroke, taper_px=(10.0, 20.0)))
+    half = np.abs(tapered[: len(tapered) // 2, 1])
+    assert half[0] == pytest.approx(2.0 * TIP_WIDTH) and half.max() == pytest.approx(2.0)
+    x = tapered[: len(tapered) // 2, 0]
+    assert np.all(half[(x >= 10) & (x <= 80)] == pytest.approx(2.0))
+    assert np.all(half[x < 10] < 2.0) and np.all(half[x > 80.5] < 2.0)
+    # A minimum width holds at the tips; widths per point are followed.
+    wide_tip = outline(dataclasses.replace(stroke, taper_px=(10.0, 10.0), min_width_px=3.0))
+    assert np.abs(wide_tip[:, 1]).min() == pytest.approx(1.5)
+    varying = outline(dataclasses.replace(stroke, widths_px=np.array([8.0, 2.0], np.float32)))
+    assert np.abs(varying[:2, 1]) == pytest.approx([4.0, 1.0])
+
+
+def test_svg_outlines_fill_each_visible_stroke(gpu: ue.AdapterInfo) -> None:
+    lines = ue.LineStyle(hidden_lines=True)
+    frame = ue.Renderer(*SMALL).render_frame(cube_scene(lines=lines), cube_camera())
+    root = ET.fromstring(frame.to_svg(outlines=True))
+    paths = root.iter("{http://www.w3.org/2000/svg}path")
+    filled = [p for p in paths if p.get("fill", "none") != "none"]
+    assert len(filled) == sum(s.visible for s in frame.strokes)
+    assert all(p.get("d", "").endswith("Z") and p.get("stroke") == "none" for p in filled)
+    assert "stroke-dasharray" in frame.to_svg(outlines=True)

@@ -5,6 +5,7 @@
     ukiyoe [--debug] COMMAND ...
     ukiyoe demo [-o ukiyoe-demo.png] [--size 1280x720]
     ukiyoe render MODEL -o out.png [--size 1280x720] [--svg out.svg] [--svg-merge] [--svg-order]
+                  [--svg-outlines]
                   [--azimuth 30] [--elevation 20] [--style edo|night|ink-only] [--reference-scale 1]
                   [--hidden-lines] [--line NAME=VALUE ...]
     ukiyoe turntable MODEL -o out.gif|out.mp4 [--frames 120] [--size 640x360] [--fps 30]
@@ -218,6 +219,11 @@ def _parser() -> argparse.ArgumentParser:
     )
     render.add_argument(
         "--svg-order", action="store_true", help="order the paths to cut pen-up travel"
+    )
+    render.add_argument(
+        "--svg-outlines",
+        action="store_true",
+        help="strokes as filled outlines with their taper (for cutters)",
     )
 
     turntable = command("turntable", "render a model turning, to GIF or MP4")
@@ -576,7 +582,9 @@ def _render(args: argparse.Namespace) -> int:
         frame = renderer.render_frame(scene, camera)
         frame.save(files[0])
         if args.svg is not None:
-            frame.to_svg(files[1], merge=args.svg_merge, order=args.svg_order)
+            frame.to_svg(
+                files[1], merge=args.svg_merge, order=args.svg_order, outlines=args.svg_outlines
+            )
     print(f"wrote {args.output} ({len(frame.strokes)} strokes, {frame.timings['total']:.0f} ms)")
     if args.svg is not None and (args.svg_merge or args.svg_order):
         from .svg import pen_travel, plot_paths

@@ -16,7 +16,7 @@ from . import _ukiyoe
 from ._files import atomic_outputs
 from ._kinds import _KIND_FLAGS, KINDS
 from .styles import RGB
-from .svg import plot_paths
+from .svg import PlotPath, outline, plot_paths
 
 __all__ = ["Frame", "Stroke", "STAGES", "KINDS"]
 
@@ -81,6 +81,9 @@ class Stroke:
 
     ``widths_px`` ``(k,) float32`` is the width at each point where the style varies it with
     depth (``LineStyle.depth_width_factors``), else None (``width_px`` everywhere).
+    ``taper_px`` are the lengths over which the ink brush narrows it at its start and end
+    (None where it does not: hidden lines, image brushes), along ``taper_curve``, never below
+    ``min_width_px`` (see :class:`LineStyle`); :func:`ukiyoe.svg.outline` draws that shape.
     """
 
     object: int
@@ -96,6 +99,9 @@ class Stroke:
     dash_px: tuple[float, float] | None = None
     opacity: float = 1.0
     widths_px: np.ndarray | None = None
+    taper_px: tuple[float, float] | None = None
+    taper_curve: float = 0.5
+    min_width_px: float = 0.0
 
     @property
     def kind(self) -> str | None:
@@ -115,6 +121,9 @@ class Stroke:
             and self.visible == other.visible
             and self.dash_px == other.dash_px
             and self.opacity == other.opacity
+            and self.taper_px == other.taper_px
+            and self.taper_curve == other.taper_curve
+            and self.min_width_px == other.min_width_px
             and (
                 np.array_equal(self.widths_px, other.widths_px)
                 if self.widths_px is not None and other.widths_px is not None
@@ -206,6 +215,7 @@ class Frame:
         with_image: bool = False,
         merge: bool = False,
         order: bool = False,
+        outlines: bool = False,
     ) -> str:
         """The strokes as SVG: one ``<path>`` per polyline, with its stroke width and ink and
         ``id="stroke-N"`` from :attr:`Stroke.id`, so a stroke can be followed from frame to
@@ -216,7 +226,9 @@ class Frame:
         No segment is drawn twice (a repeated one starts a new subpath). For plotters,
         ``merge`` joins strokes that touch end to end into one path (its ``id`` is the first
         stroke's, ``data-strokes`` lists them all) and ``order`` orders each layer's paths to
-        cut pen-up travel (see :mod:`ukiyoe.svg`). With ``with_image`` the rendered image is
+        cut pen-up travel (see :mod:`ukiyoe.svg`). For cutters, ``outlines`` draws each visible
+        stroke as a filled outline of its shape, width and taper included
+        (:func:`ukiyoe.svg.outline`; not merged). With ``with_image`` the rendered image is
         embedded beneath the strokes. Writes the text to ``path`` when given, atomically, and
         returns it.
         """
@@ -236,8 +248,10 @@ class Frame:
                 f'xlink:href="data:image/png;base64,{data}"/>'
             )
         drawn: set[tuple[tuple[float, float], tuple[float, float]]] = set()
+        by_id = {s.id: s for s in self.strokes}
         layer = None
-        for (index, name), paths in plot_paths(self.strokes, merge=merge, order=order).items():
+        groups = plot_paths(self.strokes, merge=merge and not outlines, order=order)
+        for (index, name), paths in groups.items():
             if layer != index:
                 if layer is not None:
                     lines.append("</g>")
@@ -250,6 +264,10 @@ class Frame:
                 f'<g id="object-{index}-{name}" inkscape:groupmode="layer" inkscape:label="{name}">'
             )
             for p in paths:
+                shape = by_id.get(p.stroke_ids[0])
+                if outlines and shape is not None and shape.visible:
+                    lines.append(_outline_element(p, outline(shape)))
+                    continue
                 d = _path_data(p.points, drawn)
                 if not d:
                     continue
@@ -290,6 +308,16 @@ class Frame:
 
 INKSCAPE_NS = "http://www.inkscape.org/namespaces/inkscape"
 """The namespace of Inkscape's layer attributes."""
+
+
+def _outline_element(path: PlotPath, polygon: np.ndarray) -> str:
+    """A filled, closed ``<path>`` for a stroke's outline."""
+    r, g, b = (round(c * 255) for c in path.ink)
+    d = "M" + " L".join(f"{x:.2f},{y:.2f}" for x, y in polygon) + " Z" if len(polygon) else ""
+    return (
+        f'<path id="stroke-{path.stroke_ids[0]}" d={quoteattr(d)} fill="rgb({r},{g},{b})" '
+        f'stroke="none"/>'
+    )
 
 
 def _path_data(

@@ -241,6 +241,7 @@ def strokes_from(scene: Scene, polylines: list[NativePolyline]) -> tuple[Stroke,
         widths = None
         if len(factors):
             widths = _readonly((factors * np.float32(width)).astype(np.float32))
+        taper = _taper_px(lines, points, width) if visible and lines.brush is None else None
         strokes.append(
             Stroke(
                 obj,
@@ -256,9 +257,27 @@ def strokes_from(scene: Scene, polylines: list[NativePolyline]) -> tuple[Stroke,
                 dash,
                 opacity,
                 widths,
+                taper,
+                lines.taper_curve,
+                lines.min_width_px,
             )
         )
     return tuple(strokes)
+
+
+# The ink brush's own taper (shaders/strokes.wgsl): this many stroke widths, at most this
+# share of the stroke.
+_TAPER_WIDTHS = 5.0
+_TAPER_FRACTION = 0.35
+
+
+def _taper_px(lines: LineStyle, points: np.ndarray, width: float) -> tuple[float, float]:
+    """The taper lengths at a stroke's start and end: the style's, else the brush's own."""
+    length = float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum()) if len(points) else 0.0
+    own = min(width * _TAPER_WIDTHS, length * _TAPER_FRACTION)
+    start = own if lines.taper_start_px is None else lines.taper_start_px
+    end = own if lines.taper_end_px is None else lines.taper_end_px
+    return (float(start), float(end))
 
 
 def _ink_and_width_scale(lines: LineStyle, kinds: np.ndarray) -> tuple[RGB, float]:

@@ -25,10 +25,60 @@ from ._kinds import KINDS
 if TYPE_CHECKING:
     from .frame import Stroke
 
-__all__ = ["PlotPath", "plot_paths", "pen_travel"]
+__all__ = ["PlotPath", "plot_paths", "pen_travel", "outline"]
 
 TOUCH_PX = 0.5
 """Stroke ends closer than this (pixels) touch, for merging."""
+
+TIP_WIDTH = 0.2
+"""The share of its half-width a tapered stroke keeps at its very tip (shaders/strokes.wgsl)."""
+
+
+def outline(stroke: Stroke, step_px: float = 1.0) -> np.ndarray:
+    """The stroke as the ink brush draws its shape, a closed polygon ``(n, 2)`` in pixels:
+    its width at each point (:attr:`Stroke.widths_px`, else :attr:`Stroke.width_px`),
+    narrowed over :attr:`Stroke.taper_px` at its ends along :attr:`Stroke.taper_curve`, never
+    below :attr:`Stroke.min_width_px`; the brush's pressure and dry-brush texture are left
+    out. The path is sampled every ``step_px`` pixels along the tapers. Left side forwards,
+    right side back."""
+    points = np.asarray(stroke.points, dtype=np.float64)
+    widths = np.full(len(points), stroke.width_px, dtype=np.float64)
+    if stroke.widths_px is not None:
+        widths = np.asarray(stroke.widths_px, dtype=np.float64)
+    steps = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    keep = np.concatenate([[True], steps > 1e-6])
+    points, widths = points[keep], widths[keep]
+    if len(points) < 2:
+        return np.zeros((0, 2))
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+    length = arc[-1]
+    start, end = stroke.taper_px if stroke.taper_px is not None else (0.0, 0.0)
+    samples = [arc]
+    if stroke.taper_px is not None:
+        # Every step along each taper, and where it ends (the stroke at full width).
+        for reach, sign, origin in ((start, 1.0, 0.0), (end, -1.0, length)):
+            reach = min(reach, length)
+            samples += [origin + sign * np.append(np.arange(0.0, reach, step_px), reach)]
+    at = np.unique(np.concatenate(samples))
+    path = np.stack([np.interp(at, arc, points[:, 0]), np.interp(at, arc, points[:, 1])], 1)
+    width = np.interp(at, arc, widths)
+    half = 0.5 * width
+    if stroke.taper_px is not None:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            from_tip = np.minimum(
+                np.where(start > 0, at / start, np.inf),
+                np.where(end > 0, (length - at) / end, np.inf),
+            )
+        shape = TIP_WIDTH + (1.0 - TIP_WIDTH) * np.clip(from_tip, 0.0, 1.0) ** stroke.taper_curve
+        half = np.maximum(half * shape, 0.5 * stroke.min_width_px)
+    # Each point's normal, from the directions to its neighbours (the ends: their segment).
+    ahead = np.diff(path, axis=0)
+    tangent = np.concatenate([ahead[:1], ahead[:-1] + ahead[1:], ahead[-1:]])
+    tangent /= np.maximum(np.linalg.norm(tangent, axis=1, keepdims=True), 1e-12)
+    normal = np.stack([-tangent[:, 1], tangent[:, 0]], 1)
+    left = path + normal * half[:, None]
+    right = path - normal * half[:, None]
+    return np.concatenate([left, right[::-1]])
 
 
 @dataclass(frozen=True)
