@@ -133,3 +133,9 @@ def test_kind_inks_are_colours_or_none() -> None:
         (0.5, 0.5, 0.5),
         None,
     )
+
+
+@pytest.mark.parametrize("preset", list(ue.Preset))
+def test_presets_draw_the_contour_heavier_than_the_folds(preset: ue.Preset) -> None:
+    lines = preset.style(0)[3]
+    assert lines.silhouette_width_scale > lines.boundary_width_scale > lines.crease_width_scale

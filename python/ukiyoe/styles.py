@@ -8,6 +8,7 @@ parameter, what was expected and what was given.
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -404,6 +405,9 @@ _NIGHT_PALETTE: tuple[tuple[RGB, RGB], ...] = (
     ((0.75, 0.60, 0.40), (0.15, 0.12, 0.15)),
     ((0.45, 0.55, 0.60), (0.06, 0.09, 0.15)),
 )
+# How a keyblock weights its lines, in every preset: the contour heavier than the folds.
+_KEYBLOCK_WEIGHTS = {"silhouette_width_scale": 1.25, "crease_width_scale": 0.85}
+
 # The core's f32 constant, to the digits an f32 holds (0.96, not 0.9599999785...).
 PAPER_COLOUR: RGB = cast(RGB, tuple(round(c, 6) for c in _ukiyoe.PAPER_COLOUR))
 """The washi paper's colour (the core's), also the background where there is no paper."""
@@ -439,15 +443,19 @@ class Preset(enum.Enum):
         return (0.09, 0.11, 0.20) if self is Preset.NIGHT else PAPER_COLOUR
 
     def style(self, index: int) -> tuple[RGB, Fill, Noise, LineStyle]:
-        """``(colour, fill, noise, lines)`` for the ``index``-th object of a scene."""
+        """``(colour, fill, noise, lines)`` for the ``index``-th object of a scene. Every
+        preset weights the lines as a keyblock does: silhouettes 1.25 and creases 0.85 times
+        the stroke width."""
+        lines = LineStyle(**_KEYBLOCK_WEIGHTS)
         if self is Preset.INK_ONLY:
-            return (PAPER_COLOUR, Flat(), Noise(strength=0.0), LineStyle())
+            return (PAPER_COLOUR, Flat(), Noise(strength=0.0), lines)
         if self is Preset.NIGHT:
             colour, shade = _NIGHT_PALETTE[index % len(_NIGHT_PALETTE)]
             fill: Fill = Bokashi1(shade=shade, rate=1.2)
-            return (colour, fill, Noise(strength=0.3), LineStyle(ink=(0.02, 0.02, 0.05)))
+            night = dataclasses.replace(lines, ink=(0.02, 0.02, 0.05))
+            return (colour, fill, Noise(strength=0.3), night)
         colour, shade = _EDO_PALETTE[index % len(_EDO_PALETTE)]
-        return (colour, Bokashi2(shade=shade), Noise(), LineStyle())
+        return (colour, Bokashi2(shade=shade), Noise(), lines)
 
     def apply(self, scene: Scene) -> None:
         """Restyles every object of ``scene`` with this preset, by object order."""
