@@ -152,6 +152,18 @@ def test_render_line_settings_and_hidden_lines(
     assert not np.array_equal(np.asarray(Image.open(out)), np.asarray(Image.open(plain)))
 
 
+def test_render_in_oblique_projection(gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Path) -> None:
+    images = []
+    for projection in ("perspective", "oblique"):
+        out = tmp_path / f"{projection}.png"
+        result = _run(
+            "render", str(cube_obj), "-o", str(out), "--size", "160x90", "--projection", projection
+        )
+        assert result.returncode == 0, result.stderr
+        images.append(np.asarray(Image.open(out)))
+    assert not np.array_equal(images[0], images[1])
+
+
 def test_render_styles_differ(gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Path) -> None:
     images = []
     for style in ("edo", "ink-only"):
@@ -271,6 +283,7 @@ def test_info_names_the_adapter(gpu: ue.AdapterInfo) -> None:
         (["render", "{cube}", "-o", "x.png", "--elevation", "nan"], "--elevation"),
         (["render", "{cube}", "-o", "x.pdq"], "image file"),
         (["render", "{cube}", "-o", "x.png", "--svg", "x.txt"], "--svg"),
+        (["render", "{cube}", "-o", "x.png", "--projection", "fisheye"], "invalid choice"),
         (["render", "{cube}", "-o", "x.png", "--line", "colour=1"], "NAME=VALUE"),
         (["render", "{cube}", "-o", "x.png", "--line", "crease_ink"], "NAME=VALUE"),
         (["render", "{cube}", "-o", "x.png", "--line", "taper_curve=0"], "taper_curve"),

@@ -73,13 +73,16 @@ class _CameraDesc(TypedDict):
     eye: _Vec3
     target: _Vec3
     up: _Vec3
-    orthographic: bool
+    projection: str
     size: float
     near: float
     far: float
+    angle_deg: float
+    depth_scale: float
 
-_CameraOut = tuple[_Vec3, _Vec3, _Vec3, bool, float, float, float]
-"""(eye, target, up, orthographic, fov_y_deg or height, near, far)."""
+_CameraOut = tuple[_Vec3, _Vec3, _Vec3, str, float, float, float, float, float]
+"""(eye, target, up, projection, fov_y_deg or height, near, far, the oblique projection's
+angle_deg and depth_scale)."""
 
 _Fill = object
 """A ``ukiyoe.Flat``, ``Pattern``, ``Bokashi1`` or ``Bokashi2``: chosen by its type, read by
@@ -246,8 +249,10 @@ def fit_camera(
     radius: float,
     azimuth_deg: float,
     elevation_deg: float,
-    orthographic: bool,
+    projection_kind: str,
     fov_y_deg: float,
+    angle_deg: float,
+    depth_scale: float,
     aspect: float,
 ) -> _CameraOut:
     """A camera on a sphere about ``centre`` that frames a bounding sphere of ``radius``."""

@@ -6,6 +6,7 @@ The world is right-handed with +Y up. Image pixels have x to the right, y down, 
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 import math
 from dataclasses import dataclass
@@ -28,6 +29,10 @@ class Projection(enum.Enum):
     """A pinhole camera with a vertical field of view."""
     ORTHOGRAPHIC = "orthographic"
     """Parallel projection showing a fixed world height."""
+    OBLIQUE = "oblique"
+    """Oblique parallel projection (the "blown-off roof" view of ukiyo-e): orthographic, with
+    the view direction drawn as a receding axis at ``angle_deg`` on screen, ``depth_scale`` of
+    its length (cavalier 1, cabinet 0.5)."""
 
 
 @dataclass(frozen=True)
@@ -35,7 +40,10 @@ class Camera:
     """A camera at ``eye`` looking at ``target``.
 
     ``size`` is the vertical field of view in degrees for :attr:`Projection.PERSPECTIVE`
-    ([1, 170]) and the visible world height for :attr:`Projection.ORTHOGRAPHIC`. ``near`` and
+    ([1, 170]) and the visible world height (at the target's depth) for the parallel
+    projections. ``angle_deg`` ([-360, 360], anticlockwise from the image's x axis) and
+    ``depth_scale`` ([0, 4]) draw the receding axis of :attr:`Projection.OBLIQUE`: a point one
+    unit deeper than the target moves ``depth_scale`` units that way on screen. ``near`` and
     ``far`` bound the visible depth (world units, 0 < near < far). ValueError when ``eye``
     equals ``target``, ``up`` is along the view or a number is out of range;
     :class:`ukiyoe.errors.InputTypeError` (a TypeError) for a point or number of the wrong type.
@@ -48,11 +56,13 @@ class Camera:
     size: float = 35.0
     near: float = 0.1
     far: float = 1000.0
+    angle_deg: float = 45.0
+    depth_scale: float = 0.5
 
     def __post_init__(self) -> None:
         for name in ("eye", "target", "up"):
             object.__setattr__(self, name, _point(name, getattr(self, name)))
-        for name in ("size", "near", "far"):
+        for name in ("size", "near", "far", "angle_deg", "depth_scale"):
             object.__setattr__(self, name, _number(name, getattr(self, name)))
         if not isinstance(self.projection, Projection):
             raise _type_error("projection", "a ukiyoe.Projection", self.projection)
@@ -91,6 +101,26 @@ class Camera:
         return cls._aimed(eye, target, up, Projection.ORTHOGRAPHIC, size, near, far)
 
     @classmethod
+    def oblique(
+        cls,
+        eye: Any,
+        target: Any = (0.0, 0.0, 0.0),
+        up: Any = (0.0, 1.0, 0.0),
+        *,
+        height: float,
+        angle_deg: float = 45.0,
+        depth_scale: float = 0.5,
+        near: float | None = None,
+        far: float | None = None,
+    ) -> Camera:
+        """An oblique parallel camera looking from ``eye`` at ``target``, showing ``height``
+        world units vertically at the target's depth, its receding axis at ``angle_deg`` and
+        ``depth_scale`` (0.5 cabinet, 1 cavalier; see :attr:`Projection.OBLIQUE`)."""
+        size = _number("height", height)
+        camera = cls._aimed(eye, target, up, Projection.OBLIQUE, size, near, far)
+        return dataclasses.replace(camera, angle_deg=angle_deg, depth_scale=depth_scale)
+
+    @classmethod
     def _aimed(
         cls,
         eye: Any,
@@ -118,6 +148,8 @@ class Camera:
         *,
         fov_y_deg: float = 35.0,
         projection: Projection = Projection.PERSPECTIVE,
+        angle_deg: float = 45.0,
+        depth_scale: float = 0.5,
     ) -> Camera:
         """A camera that frames every visible object of ``scene``.
 
@@ -139,19 +171,20 @@ class Camera:
             radius,
             _number("azimuth_deg", azimuth_deg),
             _number("elevation_deg", elevation_deg),
-            projection is Projection.ORTHOGRAPHIC,
+            projection.value,
             _number("fov_y_deg", fov_y_deg),
+            _number("angle_deg", angle_deg),
+            _number("depth_scale", depth_scale),
             _number("aspect", aspect),
         )
         return cls._from_native(desc, origin)
 
     @classmethod
     def _from_native(cls, desc: tuple[Any, ...], origin: np.ndarray | None = None) -> Camera:
-        eye, target, up, orthographic, size, near, far = desc
+        eye, target, up, kind, size, near, far, angle_deg, depth_scale = desc
         if origin is not None:
             eye, target = (tuple((np.asarray(p) + origin).tolist()) for p in (eye, target))
-        projection = Projection.ORTHOGRAPHIC if orthographic else Projection.PERSPECTIVE
-        return cls(eye, target, up, projection, size, near, far)
+        return cls(eye, target, up, Projection(kind), size, near, far, angle_deg, depth_scale)
 
     def project(
         self,
@@ -182,10 +215,12 @@ class Camera:
             "eye": eye,
             "target": target,
             "up": self.up,
-            "orthographic": self.projection is Projection.ORTHOGRAPHIC,
+            "projection": self.projection.value,
             "size": self.size,
             "near": self.near,
             "far": self.far,
+            "angle_deg": self.angle_deg,
+            "depth_scale": self.depth_scale,
         }
 
 

@@ -7,7 +7,8 @@
     ukiyoe render MODEL -o out.png [--size 1280x720] [--svg out.svg] [--svg-merge] [--svg-order]
                   [--svg-outlines]
                   [--azimuth 30] [--elevation 20] [--style edo|night|ink-only] [--reference-scale 1]
-                  [--hidden-lines] [--line NAME=VALUE ...]
+                  [--projection perspective|orthographic|oblique] [--hidden-lines]
+                  [--line NAME=VALUE ...]
     ukiyoe turntable MODEL -o out.gif|out.mp4 [--frames 120] [--size 640x360] [--fps 30]
     ukiyoe view MODEL [--size 1280x720] [--frames N] [--screenshot shot.png] [--no-vsync]
     ukiyoe bench [MODEL ...] [--size 1280x720] [--frames 30]
@@ -168,6 +169,7 @@ def _line_setting(text: str) -> tuple[str, object]:
 
 
 def _parser() -> argparse.ArgumentParser:
+    from .camera import Projection
     from .styles import Preset
 
     styles = [p.value for p in Preset]
@@ -197,6 +199,12 @@ def _parser() -> argparse.ArgumentParser:
         command.add_argument("--elevation", type=_number(*ELEVATIONS), default=20.0, help="degrees")
         command.add_argument("--style", choices=styles, default="edo")
         command.add_argument("--reference-scale", type=_number(*REFERENCE_SCALES), default=1.0)
+        command.add_argument(
+            "--projection",
+            choices=[p.value for p in Projection],
+            default="perspective",
+            help="oblique: the parallel view of most ukiyo-e (receding axis at 45°, half depth)",
+        )
         command.add_argument(
             "--hidden-lines", action="store_true", help="also draw the hidden lines, dashed"
         )
@@ -572,13 +580,19 @@ def _renderer(args: argparse.Namespace, preset):  # type: ignore[no-untyped-def]
 
 def _render(args: argparse.Namespace) -> int:
     from ._files import atomic_outputs
-    from .camera import Camera
+    from .camera import Camera, Projection
 
     outputs = [args.output] if args.svg is None else [args.output, args.svg]
     with atomic_outputs(*outputs) as files:
         scene, preset = _model_scene(args)
         renderer = _renderer(args, preset)
-        camera = Camera.fit(scene, args.azimuth, args.elevation, renderer.aspect)
+        camera = Camera.fit(
+            scene,
+            args.azimuth,
+            args.elevation,
+            renderer.aspect,
+            projection=Projection(args.projection),
+        )
         frame = renderer.render_frame(scene, camera)
         frame.save(files[0])
         if args.svg is not None:
@@ -599,7 +613,7 @@ def _turntable(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from ._files import atomic_outputs, open_frame_writer
-    from .camera import Camera
+    from .camera import Camera, Projection
 
     width, height = args.size
     with atomic_outputs(args.output) as (animation,):
@@ -609,7 +623,13 @@ def _turntable(args: argparse.Namespace) -> int:
         try:
             for i in tqdm(range(args.frames), desc="turntable", unit="frame"):
                 azimuth = 360.0 * i / args.frames
-                camera = Camera.fit(scene, azimuth, args.elevation, renderer.aspect)
+                camera = Camera.fit(
+                    scene,
+                    azimuth,
+                    args.elevation,
+                    renderer.aspect,
+                    projection=Projection(args.projection),
+                )
                 writer.write(renderer.render_frame(scene, camera).image)
         except BaseException:
             try:

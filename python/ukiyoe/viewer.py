@@ -9,6 +9,7 @@ window title, with fps and per-stage timings):
 
 ===================  ==========================================================
 R / F                reset the camera / fit the scene
+O                    projection: perspective, orthographic, oblique
 1 / 2 / 3            toggle boundary / crease / silhouette lines (selected object)
 V                    hidden lines of the selected object on / off (dashed)
 Z                    width by depth of the selected object on / off (nearer thicker)

@@ -18,6 +18,15 @@ pub enum Projection {
     Perspective { fov_y_deg: f32 },
     /// Orthographic, showing `height` world units vertically.
     Orthographic { height: f32 },
+    /// Oblique parallel projection, the view of most ukiyo-e and Yamato-e: orthographic, with
+    /// the receding axis (the view direction) drawn at `angle_deg` anticlockwise from the
+    /// image's x axis, `depth_scale` of its length (cavalier 1, cabinet 0.5), measured from
+    /// the target's depth; `height` world units show vertically there.
+    Oblique {
+        height: f32,
+        angle_deg: f32,
+        depth_scale: f32,
+    },
 }
 
 impl Default for Projection {
@@ -98,6 +107,21 @@ impl Camera {
                 let height = 2.1 * radius * (1.0 / aspect).max(1.0);
                 (radius * 3.0, Projection::Orthographic { height })
             }
+            Projection::Oblique {
+                angle_deg,
+                depth_scale,
+                ..
+            } => {
+                // The receding axis moves the nearest and farthest points by up to
+                // `depth_scale` radii across the image.
+                let height = 2.1 * radius * (1.0 + depth_scale) * (1.0 / aspect).max(1.0);
+                let oblique = Projection::Oblique {
+                    height,
+                    angle_deg,
+                    depth_scale,
+                };
+                (radius * 3.0, oblique)
+            }
         };
         Self::look_at(
             centre + dir * distance,
@@ -146,6 +170,15 @@ impl Camera {
             Projection::Orthographic { height } => {
                 check_range("height", height, f32::MIN_POSITIVE, f32::MAX)
             }
+            Projection::Oblique {
+                height,
+                angle_deg,
+                depth_scale,
+            } => {
+                check_range("height", height, f32::MIN_POSITIVE, f32::MAX)?;
+                check_range("angle_deg", angle_deg, -360.0, 360.0)?;
+                check_range("depth_scale", depth_scale, 0.0, 4.0)
+            }
         }
     }
 
@@ -169,7 +202,39 @@ impl Camera {
                 let (hx, hy) = (height * aspect * 0.5, height * 0.5);
                 directx::orthographic(-hx, hx, -hy, hy, self.near, self.far)
             }
+            Projection::Oblique { height, .. } => {
+                let (hx, hy) = (height * aspect * 0.5, height * 0.5);
+                let orthographic = directx::orthographic(-hx, hx, -hy, hy, self.near, self.far);
+                orthographic * self.oblique_shear()
+            }
         }
+    }
+
+    /// The receding axis on screen per unit of depth (view space, y up): zero but for an
+    /// oblique projection.
+    fn receding_axis(&self) -> Vec2 {
+        match self.projection {
+            Projection::Oblique {
+                angle_deg,
+                depth_scale,
+                ..
+            } => Vec2::from_angle(angle_deg.to_radians()) * depth_scale,
+            _ => Vec2::ZERO,
+        }
+    }
+
+    /// View space sheared so that a point deeper than the target by one unit moves by the
+    /// receding axis on screen (and the target's depth stays where it is).
+    fn oblique_shear(&self) -> Mat4 {
+        let k = self.receding_axis();
+        let depth = (self.target - self.eye).length();
+        // View space looks down −z: a point at depth d has z = −d.
+        Mat4::from_cols(
+            Vec4::X,
+            Vec4::Y,
+            Vec4::new(-k.x, -k.y, 1.0, 0.0),
+            Vec4::new(-k.x * depth, -k.y * depth, 0.0, 1.0),
+        )
     }
 
     /// World → clip.
@@ -184,10 +249,19 @@ impl Camera {
             Projection::Perspective { .. } => {
                 Viewer::Point(object_from_world.transform_point3(self.eye))
             }
-            Projection::Orthographic { .. } => {
-                Viewer::Direction(object_from_world.transform_vector3(self.forward()))
+            Projection::Orthographic { .. } | Projection::Oblique { .. } => {
+                Viewer::Direction(object_from_world.transform_vector3(self.view_direction()))
             }
         }
+    }
+
+    /// The direction along which a parallel projection maps points to the same pixel (world
+    /// space, into the scene): `forward`, tilted against the receding axis for an oblique one.
+    pub fn view_direction(&self) -> Vec3 {
+        let view = self.view();
+        let (right, up) = (view.row(0).truncate(), view.row(1).truncate());
+        let k = self.receding_axis();
+        self.forward() - right * k.x - up * k.y
     }
 }
 
@@ -511,5 +585,51 @@ mod tests {
             Viewer::Direction(d) => assert!((d - Vec3::X).length() < 1e-5, "{d}"),
             other => panic!("{other:?}"),
         }
+    }
+
+    #[test]
+    fn an_oblique_view_maps_its_view_direction_to_one_pixel_and_recedes_at_its_angle() {
+        let oblique = |depth_scale| {
+            Camera::look_at(
+                Vec3::new(3.0, 2.0, 4.0),
+                Vec3::ZERO,
+                Vec3::Y,
+                Projection::Oblique {
+                    height: 3.0,
+                    angle_deg: 30.0,
+                    depth_scale,
+                },
+                0.1,
+                20.0,
+            )
+            .unwrap()
+        };
+        let camera = oblique(0.5);
+        let grid = PixelGrid {
+            width: 200,
+            height: 100,
+        };
+        let projector = Projector::new(&camera, Mat4::IDENTITY, grid);
+        let pixel = |p: Vec3| projector.project_point(p).unwrap().truncate();
+        let p = Vec3::new(0.3, -0.2, 0.1);
+        let along = pixel(p + camera.view_direction()) - pixel(p);
+        assert!(along.length() < 1e-3, "{along}");
+        // One unit deeper moves half a unit at 30° (pixels: y down, 100 px for 3 units).
+        let deeper = pixel(p + camera.forward()) - pixel(p);
+        let expected = Vec2::new(30f32.to_radians().cos(), -30f32.to_radians().sin()) * 0.5;
+        assert!(
+            (deeper / (100.0 / 3.0) - expected).length() < 1e-3,
+            "{deeper}"
+        );
+        // Without depth it is the orthographic camera.
+        let flat = Camera {
+            projection: Projection::Orthographic { height: 3.0 },
+            ..oblique(0.0)
+        };
+        assert_eq!(oblique(0.0).clip_from_world(2.0), flat.clip_from_world(2.0));
+        assert!(matches!(
+            oblique(0.0).viewer_in_object(Mat4::IDENTITY),
+            Viewer::Direction(d) if (d - flat.forward()).length() < 1e-6
+        ));
     }
 }

@@ -17,24 +17,27 @@ pub fn validate_camera(camera: CameraDesc) -> PyResult<()> {
 
 /// A camera on a sphere about ``centre`` that frames a bounding sphere of ``radius``.
 #[pyfunction]
-#[pyo3(signature = (centre, radius, azimuth_deg, elevation_deg, orthographic, fov_y_deg, aspect))]
+#[pyo3(signature = (centre, radius, azimuth_deg, elevation_deg, projection_kind, fov_y_deg, angle_deg, depth_scale, aspect))]
+#[allow(clippy::too_many_arguments)]
 pub fn fit_camera(
     centre: [f32; 3],
     radius: f32,
     azimuth_deg: f32,
     elevation_deg: f32,
-    orthographic: bool,
+    projection_kind: &str,
     fov_y_deg: f32,
+    angle_deg: f32,
+    depth_scale: f32,
     aspect: f32,
 ) -> PyResult<CameraOut> {
-    // For orthographic framing the core chooses the height; the size given here is unused.
+    // For parallel framing the core chooses the height; the size given here is unused.
     let camera = guard(|| {
         Camera::fit(
             centre.into(),
             radius,
             azimuth_deg,
             elevation_deg,
-            projection(orthographic, fov_y_deg),
+            projection(projection_kind, fov_y_deg, angle_deg, depth_scale)?,
             aspect,
         )
     })?;

@@ -32,13 +32,17 @@ pub struct CameraDesc {
     #[pyo3(item)]
     up: [f32; 3],
     #[pyo3(item)]
-    orthographic: bool,
+    projection: String,
     #[pyo3(item)]
     size: f32,
     #[pyo3(item)]
     near: f32,
     #[pyo3(item)]
     far: f32,
+    #[pyo3(item)]
+    angle_deg: f32,
+    #[pyo3(item)]
+    depth_scale: f32,
 }
 
 impl CameraDesc {
@@ -48,39 +52,72 @@ impl CameraDesc {
             self.eye.into(),
             self.target.into(),
             self.up.into(),
-            projection(self.orthographic, self.size),
+            projection(
+                &self.projection,
+                self.size,
+                self.angle_deg,
+                self.depth_scale,
+            )?,
             self.near,
             self.far,
         )
     }
 }
 
-/// The projection a camera description names.
-pub fn projection(orthographic: bool, size: f32) -> Projection {
-    if orthographic {
-        Projection::Orthographic { height: size }
-    } else {
-        Projection::Perspective { fov_y_deg: size }
+/// The projection a camera description names (`ukiyoe.Projection`'s values): `size` is the
+/// field of view (degrees) or the world height; the angle and depth scale of the receding
+/// axis are an oblique projection's.
+pub fn projection(kind: &str, size: f32, angle_deg: f32, depth_scale: f32) -> Result<Projection> {
+    match kind {
+        "perspective" => Ok(Projection::Perspective { fov_y_deg: size }),
+        "orthographic" => Ok(Projection::Orthographic { height: size }),
+        "oblique" => Ok(Projection::Oblique {
+            height: size,
+            angle_deg,
+            depth_scale,
+        }),
+        other => Err(Error::param(
+            "projection",
+            other,
+            "perspective, orthographic or oblique",
+        )),
     }
 }
 
 /// The camera description of a core camera (the inverse of [`CameraDesc::to_core`]):
-/// (eye, target, up, orthographic, size, near, far).
-pub type CameraOut = ([f32; 3], [f32; 3], [f32; 3], bool, f32, f32, f32);
+/// (eye, target, up, projection, size, near, far, angle_deg, depth_scale).
+pub type CameraOut = (
+    [f32; 3],
+    [f32; 3],
+    [f32; 3],
+    &'static str,
+    f32,
+    f32,
+    f32,
+    f32,
+    f32,
+);
 
 pub fn camera_out(camera: &Camera) -> CameraOut {
-    let (orthographic, size) = match camera.projection {
-        Projection::Perspective { fov_y_deg } => (false, fov_y_deg),
-        Projection::Orthographic { height } => (true, height),
+    let (kind, size, angle_deg, depth_scale) = match camera.projection {
+        Projection::Perspective { fov_y_deg } => ("perspective", fov_y_deg, 45.0, 0.5),
+        Projection::Orthographic { height } => ("orthographic", height, 45.0, 0.5),
+        Projection::Oblique {
+            height,
+            angle_deg,
+            depth_scale,
+        } => ("oblique", height, angle_deg, depth_scale),
     };
     (
         camera.eye.to_array(),
         camera.target.to_array(),
         camera.up.to_array(),
-        orthographic,
+        kind,
         size,
         camera.near,
         camera.far,
+        angle_deg,
+        depth_scale,
     )
 }
 

@@ -11,6 +11,8 @@ pub const DEGREES_PER_PIXEL: f32 = 0.4;
 pub const ZOOM_PER_STEP: f32 = 0.85;
 /// Highest elevation, so the view never becomes parallel to the up axis.
 pub const MAX_ELEVATION_DEG: f32 = 89.0;
+/// The field of view the projection cycle comes back to perspective with (the default's).
+const CYCLE_FOV_Y_DEG: f32 = 35.0;
 
 /// A bounding sphere of the scene, used to place the near and far planes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -105,7 +107,27 @@ impl Orbit {
             Projection::Perspective { fov_y_deg } => {
                 2.0 * self.distance * (fov_y_deg.to_radians() * 0.5).tan()
             }
-            Projection::Orthographic { height } => height,
+            Projection::Orthographic { height } | Projection::Oblique { height, .. } => height,
+        }
+    }
+
+    /// The next projection of the cycle perspective → orthographic → oblique (cabinet, its
+    /// receding axis at 45°), showing what the view showed at the target's distance.
+    pub fn cycle_projection(&mut self) {
+        let height = self.view_height();
+        self.projection = match self.projection {
+            Projection::Perspective { .. } => Projection::Orthographic { height },
+            Projection::Orthographic { .. } => Projection::Oblique {
+                height,
+                angle_deg: 45.0,
+                depth_scale: 0.5,
+            },
+            Projection::Oblique { .. } => Projection::Perspective {
+                fov_y_deg: CYCLE_FOV_Y_DEG,
+            },
+        };
+        if let Projection::Perspective { fov_y_deg } = self.projection {
+            self.distance = 0.5 * height / (fov_y_deg.to_radians() * 0.5).tan();
         }
     }
 
@@ -118,7 +140,9 @@ impl Orbit {
         let r = self.bounds.radius;
         let wanted = self.distance * ZOOM_PER_STEP.powf(steps);
         let distance = wanted.clamp(r * 0.02, r * 200.0);
-        if let Projection::Orthographic { height } = &mut self.projection {
+        if let Projection::Orthographic { height } | Projection::Oblique { height, .. } =
+            &mut self.projection
+        {
             *height *= distance / self.distance;
         }
         self.distance = distance;
@@ -333,5 +357,24 @@ mod tests {
             scripted_camera(&cam, 5, frames),
             scripted_camera(&cam, 5, frames)
         );
+    }
+
+    #[test]
+    fn the_projection_cycles_and_keeps_what_the_view_shows() {
+        let camera = looking_at_origin(Vec3::new(0.0, 0.0, 5.0), Vec3::Y, Projection::default());
+        let bounds = Bounds {
+            centre: Vec3::ZERO,
+            radius: 1.0,
+        };
+        let mut orbit = Orbit::from_camera(&camera, bounds);
+        let shown = orbit.view_height();
+        orbit.cycle_projection();
+        assert_eq!(orbit.projection, Projection::Orthographic { height: shown });
+        orbit.cycle_projection();
+        assert!(matches!(orbit.projection, Projection::Oblique { height, .. } if height == shown));
+        orbit.camera().validate().unwrap();
+        orbit.cycle_projection();
+        assert!(matches!(orbit.projection, Projection::Perspective { .. }));
+        assert!((orbit.view_height() - shown).abs() < 1e-4);
     }
 }

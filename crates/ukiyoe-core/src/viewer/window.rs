@@ -370,7 +370,12 @@ impl App {
             }
             Action::Screenshot => self.screenshot_wanted = true,
             // The scripted orbit owns the camera.
-            Action::ResetCamera | Action::FitCamera if self.scripted() => {}
+            Action::ResetCamera | Action::FitCamera | Action::CycleProjection
+                if self.scripted() => {}
+            Action::CycleProjection => {
+                self.orbit.cycle_projection();
+                self.set_camera_from_orbit();
+            }
             Action::ResetCamera => {
                 self.orbit = Orbit::from_camera(&self.home, self.orbit_bounds());
                 self.camera = self.home;
