@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import ukiyoe as ue
@@ -112,3 +114,73 @@ def test_a_fitted_oblique_camera_frames_the_scene() -> None:
 def test_bad_oblique_parameters_are_refused_by_name(options: dict[str, float], name: str) -> None:
     with pytest.raises(ValueError, match=name):
         ue.Camera.oblique((3, 2, 4), height=3.0, **options)
+
+
+def _reverse(strength: float) -> ue.Camera:
+    return ue.Camera.reverse_perspective((3.0, 2.5, 4.0), (0, 0, 0), height=3.0, strength=strength)
+
+
+def test_reverse_perspective_draws_farther_things_larger() -> None:
+    camera = _reverse(0.5)
+    forward, right, _ = _axes(camera)
+    lengths = []
+    for depth in (-1.0, 0.0, 1.0):
+        centre = forward * depth
+        a, b = camera.project(np.array([centre, centre + right]), W, H)[:, :2]
+        lengths.append(np.linalg.norm(b - a))
+    assert lengths[0] < lengths[1] < lengths[2]
+    # At the target's depth it shows what the parallel camera shows; a unit deeper it is
+    # 1 / (1 - s / d) times as large.
+    d = np.linalg.norm(np.subtract(camera.eye, camera.target))
+    assert lengths[1] == pytest.approx(H / camera.size, rel=1e-4)
+    assert lengths[2] / lengths[1] == pytest.approx(1 / (1 - 0.5 / d), rel=1e-4)
+
+
+def test_reverse_perspective_of_strength_0_is_the_parallel_camera(gpu: ue.AdapterInfo) -> None:
+    flat = _reverse(0.0)
+    orthographic = ue.Camera.orthographic(flat.eye, flat.target, height=flat.size)
+    scene = ue.Scene()
+    scene.add_mesh(cube_arrays())
+    a = ue.Renderer(*SMALL).render_frame(scene, flat)
+    b = ue.Renderer(*SMALL).render_frame(scene, dataclasses.replace(orthographic, far=flat.far))
+    assert np.array_equal(a.image, b.image)
+
+
+def test_the_cube_in_reverse_perspective_draws_the_faces_seen_from_its_far_centre(
+    gpu: ue.AdapterInfo,
+) -> None:
+    camera = _reverse(0.6)
+    positions, faces = cube_arrays()
+    scene = ue.Scene()
+    scene.add_mesh((positions, faces))
+    frame = ue.Renderer(*SMALL).render_frame(scene, camera)
+    forward, _, _ = _axes(camera)
+    d = np.linalg.norm(np.subtract(camera.eye, camera.target))
+    centre = np.asarray(camera.eye) + forward * d * (1 + 1 / 0.6)
+    # Lines of sight run from the viewer to the far centre: a face is seen when it faces away
+    # from the centre.
+    normals = np.cross(
+        positions[faces[:, 1]] - positions[faces[:, 0]],
+        positions[faces[:, 2]] - positions[faces[:, 0]],
+    )
+    edges = set()
+    for face, n in zip(faces, normals):
+        if n @ (positions[face[0]] - centre) > 0:
+            for i in range(3):
+                a, b = sorted((face[i], face[(i + 1) % 3]))
+                if np.count_nonzero(positions[a] != positions[b]) == 1:
+                    edges.add((a, b))
+    truth = _segments_points([camera.project(positions[list(e)], W, H)[:, :2] for e in edges])
+    drawn = _segments_points([s.points for s in frame.strokes])
+    gap = np.linalg.norm(truth[:, None] - drawn[None], axis=-1)
+    assert (gap.min(axis=1) <= 2.0).mean() >= 0.98
+    assert (gap.min(axis=0) <= 2.0).mean() >= 0.98
+
+
+@pytest.mark.parametrize(
+    ("options", "name"),
+    [({"strength": 1.5}, "strength"), ({"strength": 0.5, "far": 100.0}, "far")],
+)
+def test_bad_reverse_perspectives_are_refused_by_name(options: dict[str, float], name: str) -> None:
+    with pytest.raises(ValueError, match=name):
+        ue.Camera.reverse_perspective((3, 2, 4), height=3.0, **options)

@@ -79,10 +79,11 @@ class _CameraDesc(TypedDict):
     far: float
     angle_deg: float
     depth_scale: float
+    strength: float
 
-_CameraOut = tuple[_Vec3, _Vec3, _Vec3, str, float, float, float, float, float]
+_CameraOut = tuple[_Vec3, _Vec3, _Vec3, str, float, float, float, float, float, float]
 """(eye, target, up, projection, fov_y_deg or height, near, far, the oblique projection's
-angle_deg and depth_scale)."""
+angle_deg and depth_scale, the reverse perspective's strength)."""
 
 _Fill = object
 """A ``ukiyoe.Flat``, ``Pattern``, ``Bokashi1`` or ``Bokashi2``: chosen by its type, read by
@@ -253,6 +254,7 @@ def fit_camera(
     fov_y_deg: float,
     angle_deg: float,
     depth_scale: float,
+    strength: float,
     aspect: float,
 ) -> _CameraOut:
     """A camera on a sphere about ``centre`` that frames a bounding sphere of ``radius``."""

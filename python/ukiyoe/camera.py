@@ -33,6 +33,9 @@ class Projection(enum.Enum):
     """Oblique parallel projection (the "blown-off roof" view of ukiyo-e): orthographic, with
     the view direction drawn as a receding axis at ``angle_deg`` on screen, ``depth_scale`` of
     its length (cavalier 1, cabinet 0.5)."""
+    REVERSE = "reverse"
+    """Reverse perspective: the centre of projection lies beyond the scene, so farther things
+    are drawn larger, by ``strength`` ([0, 1); 0 is parallel)."""
 
 
 @dataclass(frozen=True)
@@ -43,8 +46,11 @@ class Camera:
     ([1, 170]) and the visible world height (at the target's depth) for the parallel
     projections. ``angle_deg`` ([-360, 360], anticlockwise from the image's x axis) and
     ``depth_scale`` ([0, 4]) draw the receding axis of :attr:`Projection.OBLIQUE`: a point one
-    unit deeper than the target moves ``depth_scale`` units that way on screen. ``near`` and
-    ``far`` bound the visible depth (world units, 0 < near < far). ValueError when ``eye``
+    unit deeper than the target moves ``depth_scale`` units that way on screen. For
+    :attr:`Projection.REVERSE` a point at depth z appears 1 / (1 - ``strength`` (z - d) / d)
+    times as large as at the target's depth d, the centre of projection at depth
+    d (1 + 1 / strength), which ``far`` must stay before. ``near`` and ``far`` bound the
+    visible depth (world units, 0 < near < far). ValueError when ``eye``
     equals ``target``, ``up`` is along the view or a number is out of range;
     :class:`ukiyoe.errors.InputTypeError` (a TypeError) for a point or number of the wrong type.
     """
@@ -58,11 +64,12 @@ class Camera:
     far: float = 1000.0
     angle_deg: float = 45.0
     depth_scale: float = 0.5
+    strength: float = 0.5
 
     def __post_init__(self) -> None:
         for name in ("eye", "target", "up"):
             object.__setattr__(self, name, _point(name, getattr(self, name)))
-        for name in ("size", "near", "far", "angle_deg", "depth_scale"):
+        for name in ("size", "near", "far", "angle_deg", "depth_scale", "strength"):
             object.__setattr__(self, name, _number(name, getattr(self, name)))
         if not isinstance(self.projection, Projection):
             raise _type_error("projection", "a ukiyoe.Projection", self.projection)
@@ -121,6 +128,30 @@ class Camera:
         return dataclasses.replace(camera, angle_deg=angle_deg, depth_scale=depth_scale)
 
     @classmethod
+    def reverse_perspective(
+        cls,
+        eye: Any,
+        target: Any = (0.0, 0.0, 0.0),
+        up: Any = (0.0, 1.0, 0.0),
+        *,
+        height: float,
+        strength: float = 0.5,
+        near: float | None = None,
+        far: float | None = None,
+    ) -> Camera:
+        """A reverse-perspective camera looking from ``eye`` at ``target``: ``height`` world
+        units show vertically at the target's depth, and farther things are larger by
+        ``strength`` (see :attr:`Projection.REVERSE`). ``far`` defaults to just before the
+        centre of projection (1000 times the distance for strength 0)."""
+        size = _number("height", height)
+        s = _number("strength", strength)
+        distance = _distance(eye, target)
+        if far is None:
+            far = distance * 1e3 if s <= 0 else 0.99 * distance * (1.0 + 1.0 / s)
+        near = distance * 1e-3 if near is None else near
+        return cls(eye, target, up, Projection.REVERSE, size, near, far, strength=s)
+
+    @classmethod
     def _aimed(
         cls,
         eye: Any,
@@ -150,6 +181,7 @@ class Camera:
         projection: Projection = Projection.PERSPECTIVE,
         angle_deg: float = 45.0,
         depth_scale: float = 0.5,
+        strength: float = 0.5,
     ) -> Camera:
         """A camera that frames every visible object of ``scene``.
 
@@ -175,16 +207,18 @@ class Camera:
             _number("fov_y_deg", fov_y_deg),
             _number("angle_deg", angle_deg),
             _number("depth_scale", depth_scale),
+            _number("strength", strength),
             _number("aspect", aspect),
         )
         return cls._from_native(desc, origin)
 
     @classmethod
     def _from_native(cls, desc: tuple[Any, ...], origin: np.ndarray | None = None) -> Camera:
-        eye, target, up, kind, size, near, far, angle_deg, depth_scale = desc
+        eye, target, up, kind, size, near, far, angle_deg, depth_scale, strength = desc
         if origin is not None:
             eye, target = (tuple((np.asarray(p) + origin).tolist()) for p in (eye, target))
-        return cls(eye, target, up, Projection(kind), size, near, far, angle_deg, depth_scale)
+        projection = Projection(kind)
+        return cls(eye, target, up, projection, size, near, far, angle_deg, depth_scale, strength)
 
     def project(
         self,
@@ -221,6 +255,7 @@ class Camera:
             "far": self.far,
             "angle_deg": self.angle_deg,
             "depth_scale": self.depth_scale,
+            "strength": self.strength,
         }
 
 

@@ -27,6 +27,11 @@ pub enum Projection {
         angle_deg: f32,
         depth_scale: f32,
     },
+    /// Reverse perspective: the centre of projection lies beyond the scene, so farther things
+    /// are drawn larger. `height` world units show vertically at the target's depth d; a point
+    /// at depth z appears 1 / (1 − strength (z − d) / d) times as large, so the centre is at
+    /// depth d (1 + 1 / strength), beyond `far`. Strength in [0, 1); 0 is the parallel camera.
+    ReversePerspective { height: f32, strength: f32 },
 }
 
 impl Default for Projection {
@@ -122,6 +127,15 @@ impl Camera {
                 };
                 (radius * 3.0, oblique)
             }
+            Projection::ReversePerspective { strength, .. } => {
+                // The farthest point, a radius beyond the target, is the largest.
+                let grown = 1.0 / (1.0 - strength.clamp(0.0, 0.99) / 3.0);
+                let height = 2.1 * radius * grown * (1.0 / aspect).max(1.0);
+                (
+                    radius * 3.0,
+                    Projection::ReversePerspective { height, strength },
+                )
+            }
         };
         Self::look_at(
             centre + dir * distance,
@@ -179,6 +193,32 @@ impl Camera {
                 check_range("angle_deg", angle_deg, -360.0, 360.0)?;
                 check_range("depth_scale", depth_scale, 0.0, 4.0)
             }
+            Projection::ReversePerspective { height, strength } => {
+                check_range("height", height, f32::MIN_POSITIVE, f32::MAX)?;
+                check_range("strength", strength, 0.0, 0.999)?;
+                match self.projection_centre_depth() {
+                    Some(centre) if self.far >= centre => Err(Error::param(
+                        "far",
+                        self.far,
+                        format!(
+                            "a depth before the reverse perspective's centre of projection \
+                             ({centre})"
+                        ),
+                    )),
+                    _ => Ok(()),
+                }
+            }
+        }
+    }
+
+    /// How far beyond the eye a reverse perspective's centre of projection lies; `None` for
+    /// every other projection (and for strength 0, which is parallel).
+    pub fn projection_centre_depth(&self) -> Option<f32> {
+        match self.projection {
+            Projection::ReversePerspective { strength, .. } if strength > 0.0 => {
+                Some((self.target - self.eye).length() * (1.0 + 1.0 / strength))
+            }
+            _ => None,
         }
     }
 
@@ -206,6 +246,28 @@ impl Camera {
                 let (hx, hy) = (height * aspect * 0.5, height * 0.5);
                 let orthographic = directx::orthographic(-hx, hx, -hy, hy, self.near, self.far);
                 orthographic * self.oblique_shear()
+            }
+            Projection::ReversePerspective { height, strength } => {
+                let (hx, hy) = (height * aspect * 0.5, height * 0.5);
+                if strength <= 0.0 {
+                    return directx::orthographic(-hx, hx, -hy, hy, self.near, self.far);
+                }
+                // w = 1 − s (z − d) / d at depth z (view z = −z): 1 at the target's depth,
+                // smaller (larger on screen) beyond it. Depth z_clip = a·view_z + b with
+                // z_clip / w running from 0 at near to 1 at far.
+                let (s, d, n, f) = (
+                    strength,
+                    (self.target - self.eye).length(),
+                    self.near,
+                    self.far,
+                );
+                let a = (1.0 + s - s * f / d) / (n - f);
+                Mat4::from_cols(
+                    Vec4::new(1.0 / hx, 0.0, 0.0, 0.0),
+                    Vec4::new(0.0, 1.0 / hy, 0.0, 0.0),
+                    Vec4::new(0.0, 0.0, a, s / d),
+                    Vec4::new(0.0, 0.0, a * n, 1.0 + s),
+                )
             }
         }
     }
@@ -249,9 +311,17 @@ impl Camera {
             Projection::Perspective { .. } => {
                 Viewer::Point(object_from_world.transform_point3(self.eye))
             }
-            Projection::Orthographic { .. } | Projection::Oblique { .. } => {
-                Viewer::Direction(object_from_world.transform_vector3(self.view_direction()))
-            }
+            Projection::Orthographic { .. }
+            | Projection::Oblique { .. }
+            | Projection::ReversePerspective { .. } => match self.projection_centre_depth() {
+                // Lines of sight run from the viewer to the centre beyond the scene.
+                Some(depth) => Viewer::Point(
+                    object_from_world.transform_point3(self.eye + self.forward() * depth),
+                ),
+                None => {
+                    Viewer::Direction(object_from_world.transform_vector3(self.view_direction()))
+                }
+            },
         }
     }
 

@@ -17,7 +17,7 @@ pub fn validate_camera(camera: CameraDesc) -> PyResult<()> {
 
 /// A camera on a sphere about ``centre`` that frames a bounding sphere of ``radius``.
 #[pyfunction]
-#[pyo3(signature = (centre, radius, azimuth_deg, elevation_deg, projection_kind, fov_y_deg, angle_deg, depth_scale, aspect))]
+#[pyo3(signature = (centre, radius, azimuth_deg, elevation_deg, projection_kind, fov_y_deg, angle_deg, depth_scale, strength, aspect))]
 #[allow(clippy::too_many_arguments)]
 pub fn fit_camera(
     centre: [f32; 3],
@@ -28,6 +28,7 @@ pub fn fit_camera(
     fov_y_deg: f32,
     angle_deg: f32,
     depth_scale: f32,
+    strength: f32,
     aspect: f32,
 ) -> PyResult<CameraOut> {
     // For parallel framing the core chooses the height; the size given here is unused.
@@ -37,7 +38,11 @@ pub fn fit_camera(
             radius,
             azimuth_deg,
             elevation_deg,
-            projection(projection_kind, fov_y_deg, angle_deg, depth_scale)?,
+            projection(
+                projection_kind,
+                fov_y_deg,
+                [angle_deg, depth_scale, strength],
+            )?,
             aspect,
         )
     })?;

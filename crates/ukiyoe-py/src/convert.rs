@@ -43,6 +43,8 @@ pub struct CameraDesc {
     angle_deg: f32,
     #[pyo3(item)]
     depth_scale: f32,
+    #[pyo3(item)]
+    strength: f32,
 }
 
 impl CameraDesc {
@@ -55,8 +57,7 @@ impl CameraDesc {
             projection(
                 &self.projection,
                 self.size,
-                self.angle_deg,
-                self.depth_scale,
+                [self.angle_deg, self.depth_scale, self.strength],
             )?,
             self.near,
             self.far,
@@ -65,9 +66,13 @@ impl CameraDesc {
 }
 
 /// The projection a camera description names (`ukiyoe.Projection`'s values): `size` is the
-/// field of view (degrees) or the world height; the angle and depth scale of the receding
-/// axis are an oblique projection's.
-pub fn projection(kind: &str, size: f32, angle_deg: f32, depth_scale: f32) -> Result<Projection> {
+/// field of view (degrees) or the world height; `[angle_deg, depth_scale, strength]` are the
+/// oblique projection's receding axis and the reverse perspective's strength.
+pub fn projection(
+    kind: &str,
+    size: f32,
+    [angle_deg, depth_scale, strength]: [f32; 3],
+) -> Result<Projection> {
     match kind {
         "perspective" => Ok(Projection::Perspective { fov_y_deg: size }),
         "orthographic" => Ok(Projection::Orthographic { height: size }),
@@ -76,16 +81,20 @@ pub fn projection(kind: &str, size: f32, angle_deg: f32, depth_scale: f32) -> Re
             angle_deg,
             depth_scale,
         }),
+        "reverse" => Ok(Projection::ReversePerspective {
+            height: size,
+            strength,
+        }),
         other => Err(Error::param(
             "projection",
             other,
-            "perspective, orthographic or oblique",
+            "perspective, orthographic, oblique or reverse",
         )),
     }
 }
 
 /// The camera description of a core camera (the inverse of [`CameraDesc::to_core`]):
-/// (eye, target, up, projection, size, near, far, angle_deg, depth_scale).
+/// (eye, target, up, projection, size, near, far, angle_deg, depth_scale, strength).
 pub type CameraOut = (
     [f32; 3],
     [f32; 3],
@@ -96,17 +105,30 @@ pub type CameraOut = (
     f32,
     f32,
     f32,
+    f32,
 );
 
 pub fn camera_out(camera: &Camera) -> CameraOut {
-    let (kind, size, angle_deg, depth_scale) = match camera.projection {
-        Projection::Perspective { fov_y_deg } => ("perspective", fov_y_deg, 45.0, 0.5),
-        Projection::Orthographic { height } => ("orthographic", height, 45.0, 0.5),
+    // Python's defaults for what a projection does not use.
+    let (mut angle_deg, mut depth_scale, mut strength) = (45.0, 0.5, 0.5);
+    let (kind, size) = match camera.projection {
+        Projection::Perspective { fov_y_deg } => ("perspective", fov_y_deg),
+        Projection::Orthographic { height } => ("orthographic", height),
         Projection::Oblique {
             height,
-            angle_deg,
-            depth_scale,
-        } => ("oblique", height, angle_deg, depth_scale),
+            angle_deg: angle,
+            depth_scale: scale,
+        } => {
+            (angle_deg, depth_scale) = (angle, scale);
+            ("oblique", height)
+        }
+        Projection::ReversePerspective {
+            height,
+            strength: s,
+        } => {
+            strength = s;
+            ("reverse", height)
+        }
     };
     (
         camera.eye.to_array(),
@@ -118,6 +140,7 @@ pub fn camera_out(camera: &Camera) -> CameraOut {
         camera.far,
         angle_deg,
         depth_scale,
+        strength,
     )
 }
 

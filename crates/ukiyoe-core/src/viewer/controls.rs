@@ -74,7 +74,7 @@ pub enum Action {
     Quit,
     ResetCamera,
     FitCamera,
-    /// Perspective, then orthographic, then oblique, then perspective again.
+    /// Perspective, orthographic, oblique, reverse perspective, then perspective again.
     CycleProjection,
     Screenshot,
     Help,
@@ -88,7 +88,7 @@ pub const KEY_HELP: &[(&str, &str)] = &[
     ("wheel", "zoom"),
     ("R", "reset camera (and strokes)"),
     ("F", "fit the scene"),
-    ("O", "projection: perspective, orthographic, oblique"),
+    ("O", "projection: perspective, orthographic, oblique, reverse perspective"),
     ("1 / 2 / 3", "toggle boundary / crease / silhouette lines of the selected object"),
     ("V", "hidden lines of the selected object on / off (dashed)"),
     ("Z", "width by depth of the selected object on / off (nearer thicker)"),

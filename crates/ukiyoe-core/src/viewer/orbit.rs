@@ -67,14 +67,19 @@ impl Orbit {
     pub fn camera(&self) -> Camera {
         let eye = self.target + self.eye_direction() * self.distance;
         let (near, far) = depth_range(eye, self.bounds);
-        Camera {
+        let mut camera = Camera {
             eye,
             target: self.target,
             up: self.frame * Vec3::Y,
             projection: self.projection,
             near,
             far,
+        };
+        // A reverse perspective sees nothing past its centre of projection.
+        if let Some(centre) = camera.projection_centre_depth() {
+            camera.far = camera.far.min(centre * 0.99).max(camera.near * 2.0);
         }
+        camera
     }
 
     /// Orbits by a mouse drag of `(dx, dy)` pixels (y down): dragging right turns the scene
@@ -107,12 +112,15 @@ impl Orbit {
             Projection::Perspective { fov_y_deg } => {
                 2.0 * self.distance * (fov_y_deg.to_radians() * 0.5).tan()
             }
-            Projection::Orthographic { height } | Projection::Oblique { height, .. } => height,
+            Projection::Orthographic { height }
+            | Projection::Oblique { height, .. }
+            | Projection::ReversePerspective { height, .. } => height,
         }
     }
 
     /// The next projection of the cycle perspective → orthographic → oblique (cabinet, its
-    /// receding axis at 45°), showing what the view showed at the target's distance.
+    /// receding axis at 45°) → reverse perspective (strength 0.5), showing what the view
+    /// showed at the target's distance.
     pub fn cycle_projection(&mut self) {
         let height = self.view_height();
         self.projection = match self.projection {
@@ -122,7 +130,11 @@ impl Orbit {
                 angle_deg: 45.0,
                 depth_scale: 0.5,
             },
-            Projection::Oblique { .. } => Projection::Perspective {
+            Projection::Oblique { .. } => Projection::ReversePerspective {
+                height,
+                strength: 0.5,
+            },
+            Projection::ReversePerspective { .. } => Projection::Perspective {
                 fov_y_deg: CYCLE_FOV_Y_DEG,
             },
         };
@@ -140,8 +152,9 @@ impl Orbit {
         let r = self.bounds.radius;
         let wanted = self.distance * ZOOM_PER_STEP.powf(steps);
         let distance = wanted.clamp(r * 0.02, r * 200.0);
-        if let Projection::Orthographic { height } | Projection::Oblique { height, .. } =
-            &mut self.projection
+        if let Projection::Orthographic { height }
+        | Projection::Oblique { height, .. }
+        | Projection::ReversePerspective { height, .. } = &mut self.projection
         {
             *height *= distance / self.distance;
         }
@@ -372,6 +385,12 @@ mod tests {
         assert_eq!(orbit.projection, Projection::Orthographic { height: shown });
         orbit.cycle_projection();
         assert!(matches!(orbit.projection, Projection::Oblique { height, .. } if height == shown));
+        orbit.camera().validate().unwrap();
+        orbit.cycle_projection();
+        assert!(matches!(
+            orbit.projection,
+            Projection::ReversePerspective { .. }
+        ));
         orbit.camera().validate().unwrap();
         orbit.cycle_projection();
         assert!(matches!(orbit.projection, Projection::Perspective { .. }));
