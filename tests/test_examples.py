@@ -22,6 +22,10 @@ EXPECTED = {
     "link_depth": (["teapot"], ["link-depth-1.png", "link-depth-3.png", "link-depth.png"]),
     "max_misses": (["teapot"], ["max-misses-2.png", "max-misses-30.png", "max-misses.png"]),
     "reference_scale": ([], ["reference-scale-0.5.png", "reference-scale-2.png"]),
+    "oblique_street": (
+        [],
+        ["street-oblique.png", "street-perspective.png", "oblique-street.png"],
+    ),
     "line_weights": (
         ["trumpet"],
         ["line-weights.png", "hidden-lines.png", "line-weights-and-hidden.png"],
