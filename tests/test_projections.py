@@ -7,7 +7,7 @@ import dataclasses
 import numpy as np
 import pytest
 import ukiyoe as ue
-from conftest import SMALL, cube_arrays
+from conftest import SMALL, cube_arrays, get_model
 
 W, H = SMALL
 
@@ -184,3 +184,29 @@ def test_the_cube_in_reverse_perspective_draws_the_faces_seen_from_its_far_centr
 def test_bad_reverse_perspectives_are_refused_by_name(options: dict[str, float], name: str) -> None:
     with pytest.raises(ValueError, match=name):
         ue.Camera.reverse_perspective((3, 2, 4), height=3.0, **options)
+
+
+@pytest.mark.parametrize("kind", ["oblique", "reverse"])
+def test_the_teapots_strokes_match_a_ray_cast_of_its_feature_edges(
+    gpu: ue.AdapterInfo, kind: str
+) -> None:
+    scipy_ndimage = pytest.importorskip("scipy.ndimage", reason="scoring needs scipy")
+    from raycast import visible_mask
+
+    scene = ue.Scene()
+    scene.add_mesh(get_model("teapot"), lines=ue.LineStyle(crease_angle_deg=45.57))
+    width, height = 960, 540
+    projection = ue.Projection.OBLIQUE if kind == "oblique" else ue.Projection.REVERSE
+    camera = ue.Camera.fit(scene, 30, 25, width / height, projection=projection)
+    frame = ue.Renderer(width, height).render_frame(scene, camera)
+    truth = visible_mask(scene.objects[0].mesh, camera, width, height, crease_deg=45.57)
+    drawn = np.zeros_like(truth)
+    points = _segments_points([s.points for s in frame.strokes], step=0.25)
+    x, y = np.floor(points).astype(int).T
+    keep = (x >= 0) & (x < width) & (y >= 0) & (y < height)
+    drawn[y[keep], x[keep]] = True
+    to_truth = scipy_ndimage.distance_transform_edt(~truth)
+    to_drawn = scipy_ndimage.distance_transform_edt(~drawn)
+    precision = (to_truth[drawn] <= 2.0).mean()
+    recall = (to_drawn[truth] <= 2.0).mean()
+    assert precision >= 0.98 and recall >= 0.98, (precision, recall)
