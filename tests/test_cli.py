@@ -224,15 +224,16 @@ def test_turntable_mp4_when_a_video_package_is_installed(
     assert odd.returncode == 2 and "even width and height" in odd.stderr
 
 
+@pytest.mark.parametrize("look", [[], ["--projection", "oblique", "--hidden-lines"]])
 def test_view_scripted_screenshot_lands_whole(
-    gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Path
+    gpu: ue.AdapterInfo, tmp_path: Path, cube_obj: Path, look: list[str]
 ) -> None:
     if shutil.which("xvfb-run") is None:
         pytest.skip("xvfb-run is not installed (apt-get install xvfb)")
     shot = tmp_path / "shot.png"
     result = subprocess.run(
         ["xvfb-run", "-a", sys.executable, "-m", "ukiyoe", "view", str(cube_obj),
-         "--frames", "2", "--size", "64x48", "--screenshot", str(shot)],
+         "--frames", "2", "--size", "64x48", "--screenshot", str(shot), *look],
         capture_output=True, text=True, timeout=300,
     )  # fmt: skip
     assert result.returncode == 0, result.stderr

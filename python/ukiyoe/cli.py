@@ -11,6 +11,7 @@
                   [--line NAME=VALUE ...]
     ukiyoe turntable MODEL -o out.gif|out.mp4 [--frames 120] [--size 640x360] [--fps 30]
     ukiyoe view MODEL [--size 1280x720] [--frames N] [--screenshot shot.png] [--no-vsync]
+                [--projection ...] [--hidden-lines] [--line NAME=VALUE ...]
     ukiyoe bench [MODEL ...] [--size 1280x720] [--frames 30]
     ukiyoe bench --coherence [MODEL ...] [--frames 36] [--steps 0.25,2] [--motions orbit,turn,dolly]
     ukiyoe bench --tessellation
@@ -192,13 +193,8 @@ def _parser() -> argparse.ArgumentParser:
     demo.add_argument("-o", "--output", type=Path, default=Path("ukiyoe-demo.png"))
     demo.add_argument("--size", type=_size, default=(1280, 720), help=size_help)
 
-    def view_options(command: argparse.ArgumentParser, size: tuple[int, int]) -> None:
-        command.add_argument("model", type=Path, help="OBJ, PLY, STL, OFF, GLB or GLTF file")
-        command.add_argument("-o", "--output", type=Path, required=True)
-        command.add_argument("--size", type=_size, default=size, help=size_help)
-        command.add_argument("--elevation", type=_number(*ELEVATIONS), default=20.0, help="degrees")
-        command.add_argument("--style", choices=styles, default="edo")
-        command.add_argument("--reference-scale", type=_number(*REFERENCE_SCALES), default=1.0)
+    def look_options(command: argparse.ArgumentParser) -> None:
+        """The projection and the line style options of render, turntable and view."""
         command.add_argument(
             "--projection",
             choices=[p.value for p in Projection],
@@ -217,6 +213,15 @@ def _parser() -> argparse.ArgumentParser:
             help="set a LineStyle field of every object, e.g. silhouette_width_scale=1.5, "
             "crease_ink=#4a4a4a, depth_width_factors=1.5,0.5 (repeatable)",
         )
+
+    def view_options(command: argparse.ArgumentParser, size: tuple[int, int]) -> None:
+        command.add_argument("model", type=Path, help="OBJ, PLY, STL, OFF, GLB or GLTF file")
+        command.add_argument("-o", "--output", type=Path, required=True)
+        command.add_argument("--size", type=_size, default=size, help=size_help)
+        command.add_argument("--elevation", type=_number(*ELEVATIONS), default=20.0, help="degrees")
+        command.add_argument("--style", choices=styles, default="edo")
+        command.add_argument("--reference-scale", type=_number(*REFERENCE_SCALES), default=1.0)
+        look_options(command)
 
     render = command("render", "render one model to an image")
     view_options(render, (1280, 720))
@@ -249,6 +254,7 @@ def _parser() -> argparse.ArgumentParser:
     view.add_argument("--no-vsync", action="store_true", help="present without waiting")
     view.add_argument("--style", choices=styles, default="edo")
     view.add_argument("--reference-scale", type=_number(*REFERENCE_SCALES), default=1.0)
+    look_options(view)
 
     bench = command("bench", "time each stage on the paper's scenes")
     bench.add_argument("models", nargs="*", type=Path, help="models (default: paper scenes)")
@@ -303,7 +309,7 @@ def _validate(args: argparse.Namespace) -> None:
     outputs: list[tuple[str, Path]] = []
     if command in ("render", "turntable", "view"):
         _check_model(args.model, "MODEL")
-    if command in ("render", "turntable"):
+    if command in ("render", "turntable", "view"):
         _check_line_settings(args)
     if command == "bench":
         for model in args.models:
@@ -644,18 +650,30 @@ def _turntable(args: argparse.Namespace) -> int:
 
 def _view(args: argparse.Namespace) -> int:
     from ._files import atomic_outputs
-    from .styles import Preset
-    from .viewer import view_model
+    from .camera import Camera, Projection
+    from .viewer import show
+
+    scene, preset = _model_scene(args)
+    width, height = args.size
+    projection = Projection(args.projection)
+    # The viewer frames the scene itself in perspective; other projections start fitted.
+    camera = None
+    if projection is not Projection.PERSPECTIVE:
+        camera = Camera.fit(scene, 30.0, 20.0, width / height, projection=projection)
 
     def run(screenshot: Path | None):  # type: ignore[no-untyped-def]
-        return view_model(
-            args.model,
-            size=args.size,
+        return show(
+            scene,
+            camera,
+            width=width,
+            height=height,
             frames=args.frames,
             screenshot=screenshot,
             vsync=not args.no_vsync,
-            preset=Preset.from_name(args.style),
             reference_scale=args.reference_scale,
+            paper=preset.paper,
+            background=preset.background,
+            title=f"ukiyoe — {args.model.name}",
         )
 
     if args.frames is None or args.screenshot is None:
