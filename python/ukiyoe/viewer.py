@@ -13,6 +13,7 @@ O                    projection: perspective, orthographic, oblique
 1 / 2 / 3            toggle boundary / crease / silhouette lines (selected object)
 V                    hidden lines of the selected object on / off (dashed)
 Z                    width by depth of the selected object on / off (nearer thicker)
+G                    widths by kind: contour heavier than folds / uniform
 K, Shift+K           taper length + / - 5 px (below 0: the brush's own)
 N, Shift+N           minimum stroke width + / - 0.5 px
 Tab                  select the next object

@@ -2,7 +2,7 @@
 //! the render options. Plain functions on plain data, so they are unit-tested without a window.
 
 use crate::frame::RenderOptions;
-use crate::params::{LineParams, MAX_LINK_DEPTH, MAX_MISSES, MAX_SEARCH_WIDTH_PX};
+use crate::params::{KindWidths, LineParams, MAX_LINK_DEPTH, MAX_MISSES, MAX_SEARCH_WIDTH_PX};
 use crate::scene::Scene;
 use crate::style::{BuiltinPattern, Fill, PatternSource, Rgb, Shading, StrokeWeight};
 
@@ -54,6 +54,8 @@ pub enum Edit {
     ToggleHiddenLines,
     /// The selected object's width by depth on ([`DEPTH_WIDTHS`]) / off.
     ToggleDepthWidth,
+    /// The selected object's widths by kind: a keyblock's ([`KEYBLOCK_WIDTHS`]) / uniform.
+    ToggleKindWidths,
     /// Steps the selected object's taper lengths (both ends) by +1 or −1 of [`TAPER_STEP_PX`];
     /// below 0 it is the brush's own again.
     StepTaper(i32),
@@ -92,6 +94,7 @@ pub const KEY_HELP: &[(&str, &str)] = &[
     ("1 / 2 / 3", "toggle boundary / crease / silhouette lines of the selected object"),
     ("V", "hidden lines of the selected object on / off (dashed)"),
     ("Z", "width by depth of the selected object on / off (nearer thicker)"),
+    ("G", "widths by kind of the selected object: contour heavier than folds / uniform"),
     ("K / Shift+K", "taper length + / − 5 px (below 0: the brush's own)"),
     ("N / Shift+N", "minimum stroke width + / − 0.5 px"),
     ("Tab", "select the next object"),
@@ -115,6 +118,14 @@ pub const KEY_HELP: &[(&str, &str)] = &[
 
 /// The width factors at the nearest and farthest depth that Z turns on.
 pub const DEPTH_WIDTHS: [f32; 2] = [1.5, 0.5];
+
+/// The widths by kind that G turns on: the contour heavier than the folds, as the presets
+/// draw them.
+pub const KEYBLOCK_WIDTHS: KindWidths = KindWidths {
+    silhouette: 1.25,
+    boundary: 1.0,
+    crease: 0.85,
+};
 
 /// K's step of the taper lengths, and their largest (output pixels).
 pub const TAPER_STEP_PX: f32 = 5.0;
@@ -144,6 +155,7 @@ pub fn action_for_key(key: Key, shift: bool) -> Option<Action> {
             'c' => edit(Edit::CycleColour),
             'v' => edit(Edit::ToggleHiddenLines),
             'z' => edit(Edit::ToggleDepthWidth),
+            'g' => edit(Edit::ToggleKindWidths),
             'k' => edit(Edit::StepTaper(step)),
             'n' => edit(Edit::StepMinWidth(step)),
             'p' => edit(Edit::TogglePaper),
@@ -290,6 +302,13 @@ impl Controls {
                 changed
             }
             Edit::CycleColour => self.cycle_colour(scene),
+            Edit::ToggleKindWidths => self.edit_lines(scene, |p| {
+                p.kind_widths = if p.kind_widths == KindWidths::default() {
+                    KEYBLOCK_WIDTHS
+                } else {
+                    KindWidths::default()
+                };
+            }),
             Edit::StepTaper(step) => self.edit_weight(scene, |w| {
                 let next = w.taper_start_px.unwrap_or(0.0) + TAPER_STEP_PX * step as f32;
                 let taper = (next >= 0.0).then_some(next.min(MAX_TAPER_PX));
@@ -582,6 +601,13 @@ mod tests {
             controls.apply(press('k', true), &mut scene, &mut options);
         }
         assert_eq!(scene.objects[0].lines.weight.taper_start_px, None);
+        controls.apply(press('g', false), &mut scene, &mut options);
+        assert_eq!(scene.objects[0].lines.params.kind_widths, KEYBLOCK_WIDTHS);
+        controls.apply(press('g', false), &mut scene, &mut options);
+        assert_eq!(
+            scene.objects[0].lines.params.kind_widths,
+            KindWidths::default()
+        );
         controls.apply(press('n', false), &mut scene, &mut options);
         assert_eq!(
             scene.objects[0].lines.weight.min_width_px,
