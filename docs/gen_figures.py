@@ -46,7 +46,7 @@ PAPER = (255, 255, 255, 255)
 
 # Examples that need no shared test model: run them. The others are shown with the image
 # they made on the shared models (committed in docs/gallery/).
-RUNNABLE_EXAMPLES = ("colour_styles", "reference_scale")
+RUNNABLE_EXAMPLES = ("colour_styles", "reference_scale", "oblique_street")
 
 
 # ---------------------------------------------------------------------------------------------
