@@ -81,8 +81,9 @@ class Stroke:
 
     ``widths_px`` ``(k,) float32`` is the width at each point where the style varies it with
     depth (``LineStyle.depth_width_factors``), else None (``width_px`` everywhere).
-    ``taper_px`` are the lengths over which the ink brush narrows it at its start and end
-    (None where it does not: hidden lines, image brushes), along ``taper_curve``, never below
+    ``taper_px`` are the lengths over which the ink brush narrows it at its start and end,
+    each None for the brush's own (five widths, at most 35 % of the stroke; None for both where
+    it does not narrow: hidden lines, image brushes), along ``taper_curve``, never below
     ``min_width_px`` (see :class:`LineStyle`); :func:`ukiyoe.svg.outline` draws that shape.
     """
 
@@ -99,7 +100,7 @@ class Stroke:
     dash_px: tuple[float, float] | None = None
     opacity: float = 1.0
     widths_px: np.ndarray | None = None
-    taper_px: tuple[float, float] | None = None
+    taper_px: tuple[float | None, float | None] | None = None
     taper_curve: float = 0.5
     min_width_px: float = 0.0
 

@@ -229,9 +229,15 @@ NativePolyline = tuple[
 def strokes_from(scene: Scene, polylines: list[NativePolyline]) -> tuple[Stroke, ...]:
     """Native polylines as :class:`Stroke` s carrying their object's stroke width and ink."""
     strokes = []
+    # Per object: whether its style inks or scales some kind of line apart (looked up once).
+    apart: dict[int, bool] = {}
     for obj, points, edges, stroke_id, origin, arcs, kinds, visible, factors in polylines:
         lines = scene.objects[obj].lines
-        ink, scale = _ink_and_width_scale(lines, kinds)
+        if obj not in apart:
+            apart[obj] = _kinds_apart(lines)
+        ink, scale = (
+            _ink_and_width_scale(lines, kinds) if apart[obj] else (cast(RGB, lines.ink), 1.0)
+        )
         dash, opacity = None, 1.0
         if not visible:
             ink = cast(RGB, lines.ink if lines.hidden_ink is None else lines.hidden_ink)
@@ -241,7 +247,9 @@ def strokes_from(scene: Scene, polylines: list[NativePolyline]) -> tuple[Stroke,
         widths = None
         if len(factors):
             widths = _readonly((factors * np.float32(width)).astype(np.float32))
-        taper = _taper_px(lines, points, width) if visible and lines.brush is None else None
+        taper = None
+        if visible and lines.brush is None:
+            taper = (lines.taper_start_px, lines.taper_end_px)
         strokes.append(
             Stroke(
                 obj,
@@ -265,30 +273,18 @@ def strokes_from(scene: Scene, polylines: list[NativePolyline]) -> tuple[Stroke,
     return tuple(strokes)
 
 
-# The ink brush's own taper (shaders/strokes.wgsl): this many stroke widths, at most this
-# share of the stroke.
-_TAPER_WIDTHS = 5.0
-_TAPER_FRACTION = 0.35
-
-
-def _taper_px(lines: LineStyle, points: np.ndarray, width: float) -> tuple[float, float]:
-    """The taper lengths at a stroke's start and end: the style's, else the brush's own."""
-    length = float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum()) if len(points) else 0.0
-    own = min(width * _TAPER_WIDTHS, length * _TAPER_FRACTION)
-    start = own if lines.taper_start_px is None else lines.taper_start_px
-    end = own if lines.taper_end_px is None else lines.taper_end_px
-    return (float(start), float(end))
+def _kinds_apart(lines: LineStyle) -> bool:
+    """Whether ``lines`` inks or scales some kind of line apart from the others."""
+    scales = (lines.silhouette_width_scale, lines.boundary_width_scale, lines.crease_width_scale)
+    inks = (lines.silhouette_ink, lines.boundary_ink, lines.crease_ink)
+    return any(s != 1.0 for s in scales) or any(i is not None for i in inks)
 
 
 def _ink_and_width_scale(lines: LineStyle, kinds: np.ndarray) -> tuple[RGB, float]:
-    """The ink and width scale of a stroke of edges of ``kinds`` (its kind is only looked for
-    when the style inks or scales some kind apart)."""
+    """The ink and width scale of a stroke of edges of ``kinds`` in a style that sets some
+    kind apart (see :func:`_kinds_apart`)."""
     # The style stored its inks as RGB when it was made.
     ink = cast(RGB, lines.ink)
-    scales = (lines.silhouette_width_scale, lines.boundary_width_scale, lines.crease_width_scale)
-    inks = (lines.silhouette_ink, lines.boundary_ink, lines.crease_ink)
-    if all(s == 1.0 for s in scales) and all(i is None for i in inks):
-        return ink, 1.0
     kind = stroke_kind(kinds)
     if kind is None:
         return ink, 1.0

@@ -13,6 +13,7 @@ orders can be compared.
 
 from __future__ import annotations
 
+import builtins
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
@@ -33,6 +34,11 @@ TOUCH_PX = 0.5
 TIP_WIDTH = 0.2
 """The share of its half-width a tapered stroke keeps at its very tip (shaders/strokes.wgsl)."""
 
+# The ink brush's own taper (shaders/strokes.wgsl): this many stroke widths, at most this
+# share of the stroke.
+_TAPER_WIDTHS = 5.0
+_TAPER_FRACTION = 0.35
+
 
 def outline(stroke: Stroke, step_px: float = 1.0) -> np.ndarray:
     """The stroke as the ink brush draws its shape, a closed polygon ``(n, 2)`` in pixels:
@@ -52,7 +58,12 @@ def outline(stroke: Stroke, step_px: float = 1.0) -> np.ndarray:
         return np.zeros((0, 2))
     arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
     length = arc[-1]
-    start, end = stroke.taper_px if stroke.taper_px is not None else (0.0, 0.0)
+    own = min(stroke.width_px * _TAPER_WIDTHS, length * _TAPER_FRACTION)
+    start, end = (
+        (own if px is None else px for px in stroke.taper_px)
+        if stroke.taper_px is not None
+        else (0.0, 0.0)
+    )
     samples = [arc]
     if stroke.taper_px is not None:
         # Every step along each taper, and where it ends (the stroke at full width).
@@ -97,7 +108,7 @@ class PlotPath:
     opacity: float = 1.0
 
     @property
-    def style(self) -> tuple[object, ...]:
+    def style(self) -> tuple[builtins.object, ...]:
         """What paths must share to be merged: object, layer, width, ink, dashes, opacity."""
         return (self.object, self.layer, self.width_px, self.ink, self.dash_px, self.opacity)
 
