@@ -51,12 +51,7 @@ pub fn hidden_segments(
         let shortest = max_skip_px(params.search_width_px, params.max_misses);
         let projector = Projector::new(camera, object.transform, grid);
         let positions = object.mesh.positions();
-        let graph = object.mesh.edges().edges();
-        for &local in &e.important.ids {
-            let Some(edge) = graph.get(local as usize) else {
-                continue;
-            };
-            let id = e.id_offset + local + 1;
+        for (id, edge) in e.with_ids(&object.mesh) {
             let [a, b] = edge.v.map(|v| positions[v as usize]);
             let Some(projected) = projector.project_edge(a, b) else {
                 continue;

@@ -6,12 +6,14 @@ use std::time::Instant;
 use glam::Vec3;
 
 use crate::camera::{Camera, PixelGrid, Projection, Projector};
+use crate::edges::Edge;
 use crate::error::{Error, Result};
 use crate::frame::{ms_since, Timings};
 use crate::hidden::{arc_at_edges, hidden_polylines};
 use crate::important::{important_edges, ImportantEdges};
 use crate::link::{link, LinkObject, LinkParams, Polyline, VertexPixels};
 use crate::memory::ChainMemory;
+use crate::mesh::Mesh;
 use crate::scan::{scan, IdImage, VisibleEdges};
 use crate::scene::Scene;
 use crate::strips::{build_strips, resolution_scale, StripParams, Strips};
@@ -25,6 +27,16 @@ pub struct ObjectEdges {
     /// Local edge `e` has id `id_offset + e + 1` in the reference image.
     pub id_offset: u32,
     pub important: ImportantEdges,
+}
+
+impl ObjectEdges {
+    /// Each important edge of `mesh` (this object's) with its global id, in ascending order.
+    pub fn with_ids<'a>(&'a self, mesh: &'a Mesh) -> impl Iterator<Item = (u32, &'a Edge)> + 'a {
+        let graph = mesh.edges().edges();
+        self.important.ids.iter().filter_map(move |&local| {
+            Some((self.id_offset + local + 1, graph.get(local as usize)?))
+        })
+    }
 }
 
 /// What the analysis gives back.

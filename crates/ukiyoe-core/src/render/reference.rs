@@ -189,12 +189,7 @@ impl ReferencePass {
                 continue;
             }
             let positions = object.mesh.positions();
-            let graph = object.mesh.edges().edges();
-            for &local in &e.important.ids {
-                let Some(edge) = graph.get(local as usize) else {
-                    continue;
-                };
-                let id = e.id_offset + local + 1;
+            for (id, edge) in e.with_ids(&object.mesh) {
                 self.records.extend(edge.v.map(|v| EdgeVertex {
                     position: positions[v as usize].to_array(),
                     id,
