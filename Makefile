@@ -30,6 +30,7 @@ $(PY):
 
 venv: $(PY)
 	$(VENV)/bin/pip install -q "maturin>=1.9,<2" numpy trimesh pillow imageio imageio-ffmpeg tqdm pytest ruff mypy matplotlib scipy
+	$(VENV)/bin/pip install -q "ray>=2.9" "pyarrow>=10"
 
 build: system venv
 	$(VENV)/bin/maturin develop -q --release
@@ -55,6 +56,7 @@ bench: build
 	$(VENV)/bin/ukiyoe bench --coherence
 	$(VENV)/bin/ukiyoe bench --tessellation
 	$(VENV)/bin/ukiyoe bench --scaling --plots docs/benchmarks
+	$(VENV)/bin/ukiyoe bench --batch
 
 # Release artefacts in dist/: an abi3 wheel for CPython >= 3.9 tagged manylinux2014
 # (manylinux_2_17: glibc 2.17 and later), linked with zig so that it needs no newer glibc

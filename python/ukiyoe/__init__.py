@@ -25,6 +25,7 @@ if not os.environ.get("XDG_RUNTIME_DIR"):
 
 from . import stages
 from ._ukiyoe import __version__
+from .batching import BatchSummary, Job, batch
 from .camera import Camera, Projection
 from .errors import DisplayError, InputTypeError, NoAdapterError
 from .frame import KINDS, STAGES, Frame, Stroke
@@ -51,6 +52,7 @@ from .viewer import ViewerReport, show, view_model
 __all__ = [
     "__version__",
     "AdapterInfo",
+    "BatchSummary",
     "Bokashi1",
     "Bokashi2",
     "BuiltinPattern",
@@ -65,6 +67,7 @@ __all__ = [
     "Mesh",
     "NoAdapterError",
     "InputTypeError",
+    "Job",
     "Noise",
     "ObjectEdges",
     "PAPER_COLOUR",
@@ -81,6 +84,7 @@ __all__ = [
     "Stroke",
     "Texture",
     "ViewerReport",
+    "batch",
     "list_adapters",
     "load_meshes",
     "rgb",

@@ -32,6 +32,9 @@ __all__ = [
     "format_table",
     "run_soak",
     "format_soak",
+    "BatchBenchResult",
+    "run_batch_bench",
+    "format_batch",
 ]
 
 PAPER_MODELS = ("magnolia", "teapot", "trumpet")
@@ -264,4 +267,122 @@ def format_soak(samples: Sequence[SoakSample]) -> str:
             f"resident memory from frame {samples[0].frame} to {samples[-1].frame}: "
             f"{growth:+.1f} MB"
         )
+    return "\n".join(lines)
+
+
+BATCH_MODELS = ("teapot", "magnolia", "spot", "cow", "fandisk")
+"""Shared models of the batch benchmark (20 views each: 100 items)."""
+
+
+@dataclass(frozen=True)
+class BatchBenchResult:
+    """One back end's run of the batch benchmark: wall ``seconds`` for ``items``, medians
+    per item of the worker's ``load`` (reading meshes; 0 once cached), ``render`` and
+    ``write`` ms, ``busy`` (the workers' summed item time over wall time x workers) and the
+    mean bytes written per item."""
+
+    name: str
+    workers: int
+    items: int
+    seconds: float
+    load_ms: float
+    load_first_ms: float
+    render_ms: float
+    write_ms: float
+    busy: float
+    bytes_per_item: float
+
+    @property
+    def items_per_second(self) -> float:
+        """Items per second of wall time, the workers' start included."""
+        return self.items / self.seconds if self.seconds > 0 else 0.0
+
+
+def _batch_inputs(folder: Path, items: int) -> tuple[list[str], int]:
+    """Model files for the batch benchmark and the views per model: the shared models when
+    present, else the procedural boxes and tower written as OBJ into ``folder``."""
+    shared = models_folder()
+    paths = [shared / f"{n}.obj" for n in BATCH_MODELS] if shared is not None else []
+    paths = [p for p in paths if p.is_file()]
+    if not paths:
+        import trimesh
+
+        for name, scene in (("boxes", _boxes()), ("tower", _tower())):
+            meshes = [
+                trimesh.Trimesh(o.mesh.positions, o.mesh.triangles, process=False).apply_transform(
+                    o.transform
+                )
+                for o in scene.objects
+            ]
+            path = folder / f"{name}.obj"
+            trimesh.util.concatenate(meshes).export(path)
+            paths.append(path)
+    return [str(p) for p in paths], max(1, items // len(paths))
+
+
+def run_batch_bench(
+    *, size: tuple[int, int] = (640, 360), items: int = 100, ray: bool | None = None
+) -> list[BatchBenchResult]:
+    """``items`` items (models x views at ``size``) with 1 and 2 local workers and, when Ray
+    is installed (or ``ray`` is True), with Ray actors on a local 2-CPU instance."""
+    import importlib.util
+    import tempfile
+
+    from .batching import Job, batch
+
+    if ray is None:
+        ray = importlib.util.find_spec("ray") is not None
+    runs: list[tuple[str, int, bool]] = [("local", 1, False), ("local", 2, False)]
+    if ray:
+        runs.append(("ray", 2, True))
+    results = []
+    with tempfile.TemporaryDirectory(prefix="ukiyoe-batch-bench-") as tmp:
+        inputs, views = _batch_inputs(Path(tmp), items)
+        for name, workers, on_ray in runs:
+            out = Path(tmp) / f"{name}-{workers}"
+            job = Job(tuple(inputs), out, views=views, sizes=(size,))
+            summary = batch(job, workers=workers, ray=True if on_ray else None, progress=False)
+            rows = [r for r in summary.rows if r["status"] == "ok"]
+            loads = [r["timings"]["load"] for r in rows]
+            first = [t for t in loads if t > 1.0]
+            written = sum((out / r["outputs"]["png"]).stat().st_size for r in rows)
+            results.append(
+                BatchBenchResult(
+                    name=name,
+                    workers=workers,
+                    items=len(rows),
+                    seconds=summary.seconds,
+                    load_ms=statistics.median(loads) if loads else 0.0,
+                    load_first_ms=statistics.median(first) if first else 0.0,
+                    render_ms=statistics.median(r["timings"]["render"] for r in rows),
+                    write_ms=statistics.median(r["timings"]["write"] for r in rows),
+                    busy=sum(r["seconds"] for r in rows) / (summary.seconds * workers),
+                    bytes_per_item=written / max(1, len(rows)),
+                )
+            )
+    return results
+
+
+def format_batch(results: Sequence[BatchBenchResult]) -> str:
+    """A table of :func:`run_batch_bench`'s runs and Ray's overhead over the 2-worker pool."""
+    header = f"{'back end':<18} {'items':>5} {'wall s':>7} {'items/s':>8} "
+    header += f"{'load 1st ms':>11} {'render ms':>9} {'write ms':>8} {'busy':>5} {'KB/item':>7}"
+    lines = [header, "-" * len(header)]
+    for r in results:
+        label = f"{r.name}, {r.workers} worker{'s' if r.workers > 1 else ''}"
+        lines.append(
+            f"{label:<18} {r.items:>5} {r.seconds:>7.2f} {r.items_per_second:>8.2f} "
+            f"{r.load_first_ms:>11.1f} {r.render_ms:>9.1f} {r.write_ms:>8.1f} "
+            f"{r.busy:>5.2f} {r.bytes_per_item / 1e3:>7.1f}"
+        )
+    pool = next((r for r in results if r.name == "local" and r.workers == 2), None)
+    on_ray = next((r for r in results if r.name == "ray"), None)
+    if pool is not None and on_ray is not None:
+        extra = on_ray.seconds - pool.seconds
+        lines.append(
+            f"Ray over the 2-worker pool: {extra:+.2f} s wall "
+            f"({100 * extra / pool.seconds:+.0f} %, {1000 * extra / max(1, on_ray.items):+.1f} ms "
+            "per item, Ray's start-up included)"
+        )
+    lines.append("(medians per item; load 1st = reading a model the first time a worker sees it)")
     return "\n".join(lines)

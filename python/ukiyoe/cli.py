@@ -17,6 +17,10 @@
     ukiyoe bench --tessellation
     ukiyoe bench --scaling [--frames 10] [--plots DIR]
     ukiyoe bench --soak [--frames 10000] [--size 320x180]
+    ukiyoe bench --batch [--size 640x360]
+    ukiyoe batch [INPUT ...] [--job job.toml] -o OUT [--views 8] [--style edo,night]
+                 [--size 640x360 ...] [--svg] [--strokes npz|json] [--ids] [--parquet]
+                 [--workers N] [--ray [ADDRESS]] [--camera-files] [--line NAME=VALUE ...]
     ukiyoe info
 
 Every argument is checked before anything is rendered; a bad one is a usage error: one line
@@ -295,6 +299,69 @@ def _parser() -> argparse.ArgumentParser:
         help="render --frames (10000) frames at --size, printing resident memory every 1000",
     )
 
+    kind.add_argument(
+        "--batch",
+        action="store_true",
+        help="items per second of `ukiyoe batch`: 1 and 2 local workers and Ray (if installed)",
+    )
+
+    batch = command("batch", "render models x views x styles x sizes, locally or on Ray")
+    batch.add_argument(
+        "inputs", nargs="*", metavar="INPUT", help="mesh files, globs (quoted) or folders"
+    )
+    batch.add_argument("--job", type=Path, help="a job file (TOML, or YAML with PyYAML)")
+    batch.add_argument("-o", "--output", type=Path, help="the output folder")
+    batch.add_argument(
+        "--views", type=_whole(1, 3600), help="turntable azimuths per model (default 1)"
+    )
+    batch.add_argument("--elevation", type=_number(*ELEVATIONS), help="degrees (default 20)")
+    batch.add_argument(
+        "--camera-files",
+        action="store_true",
+        default=None,
+        help="see each model from MODEL.cameras.json beside it, where there is one",
+    )
+    batch.add_argument(
+        "--style", type=_words, help=f"presets separated by commas: {','.join(styles)}"
+    )
+    batch.add_argument(
+        "--size",
+        type=_size,
+        action="append",
+        help="WIDTHxHEIGHT (repeatable; default 640x360)",
+    )
+    batch.add_argument("--reference-scale", type=_number(*REFERENCE_SCALES))
+    batch.add_argument("--svg", action="store_true", default=None, help="also write SVG")
+    batch.add_argument(
+        "--strokes", choices=("npz", "json"), help="also write the strokes with their ids"
+    )
+    batch.add_argument(
+        "--ids", action="store_true", default=None, help="also write the id image (NPZ)"
+    )
+    batch.add_argument(
+        "--parquet", action="store_true", default=None, help="also write manifest.parquet"
+    )
+    batch.add_argument(
+        "--line",
+        type=_line_setting,
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="set a LineStyle field of every object in every style (repeatable)",
+    )
+    batch.add_argument("--workers", type=_whole(1, 1024), help="local processes or Ray actors")
+    batch.add_argument(
+        "--ray",
+        nargs="?",
+        const=True,
+        metavar="ADDRESS",
+        help="run on Ray: a local instance, or the cluster at ADDRESS (e.g. auto)",
+    )
+    batch.add_argument(
+        "--retries", type=_whole(0, 100), default=1, help="tries again after a worker dies"
+    )
+    batch.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+
     command("info", "version, adapters, driver and limits")
     return parser
 
@@ -315,6 +382,8 @@ def _validate(args: argparse.Namespace) -> None:
         for model in args.models:
             _check_model(model, "MODEL")
         _check_bench(args)
+    if command == "batch":
+        args.batch_job = _batch_job(args)
     if command in ("demo", "render"):
         _check_image_output(args.output, "-o/--output")
         outputs.append(("-o/--output", args.output))
@@ -482,6 +551,76 @@ def _check_bench(args: argparse.Namespace) -> None:
                 f"argument --steps: a dolly moves by step percent of the distance per frame; "
                 f"expected step x (frames - 1) below 100, got {step:g} x {frames - 1}"
             )
+
+
+def _batch_job(args: argparse.Namespace):  # type: ignore[no-untyped-def]
+    """The job the batch arguments describe, its inputs found and its output folder
+    writable; _UsageError naming the argument or the job file's field otherwise."""
+    from .batching import Job, load_job
+    from .batching.backends import import_ray
+    from .batching.job import Style
+    from .batching.manifest import import_parquet
+    from .styles import Preset
+
+    styles = None
+    if args.style is not None or args.line:
+        names = args.style or ("edo",)
+        known = [p.value for p in Preset]
+        unknown = [n for n in names if n not in known]
+        if not names or unknown:
+            raise _UsageError(
+                f"argument --style: expected some of {','.join(known)} separated by commas, "
+                f"got {','.join(args.style or ()) or 'nothing'}"
+            )
+        try:
+            styles = tuple(Style(Preset.from_name(n), tuple(args.line)) for n in names)
+        except (TypeError, ValueError) as error:
+            raise _UsageError(f"argument --line: {error}") from None
+    fields = {
+        "inputs": tuple(args.inputs) or None,
+        "output": args.output,
+        "views": args.views,
+        "elevation_deg": args.elevation,
+        "camera_files": args.camera_files,
+        "styles": styles,
+        "sizes": tuple(args.size) if args.size else None,
+        "reference_scale": args.reference_scale,
+        "svg": args.svg,
+        "strokes": args.strokes,
+        "ids": args.ids,
+        "parquet": args.parquet,
+    }
+    try:
+        if args.job is not None:
+            job = load_job(args.job, **fields)
+        else:
+            if fields["inputs"] is None:
+                raise _UsageError(
+                    "argument INPUT: expected mesh files, globs or folders (or --job)"
+                )
+            if args.output is None:
+                raise _UsageError("argument -o/--output: expected the output folder (or --job)")
+            job = Job(**{k: v for k, v in fields.items() if v is not None})
+        job.items()
+    except (TypeError, ValueError) as error:
+        where = "--job" if args.job is not None else "INPUT"
+        raise _UsageError(f"argument {where}: {_one_line(error)}") from None
+    existing = job.output
+    while not existing.exists() and existing != existing.parent:
+        existing = existing.parent
+    if job.output.exists() and not job.output.is_dir():
+        raise _UsageError(f"argument -o/--output: {str(job.output)!r} is a file, not a folder")
+    if not existing.is_dir() or not os.access(existing, os.W_OK | os.X_OK):
+        raise _UsageError(f"argument -o/--output: cannot write into {str(existing)!r}")
+    try:
+        if args.ray is not None:
+            import_ray()
+        if job.parquet:
+            import_parquet()
+    except RuntimeError as error:
+        option = "--ray" if args.ray is not None and "Ray" in str(error) else "--parquet"
+        raise _UsageError(f"argument {option}: {error}") from None
+    return job
 
 
 def _check_distinct(outputs: list[tuple[str, Path]], model: Path | None) -> None:
@@ -705,6 +844,15 @@ def _bench(args: argparse.Namespace) -> int:
             for path in plot_scaling(points, args.plots):
                 print(f"wrote {path}")
         return 0
+    if args.batch:
+        from .bench import format_batch, run_batch_bench
+
+        print(
+            format_batch(
+                run_batch_bench(size=args.size if args.size != (1280, 720) else (640, 360))
+            )
+        )
+        return 0
     if args.soak:
         from .bench import format_soak, run_soak
 
@@ -724,6 +872,32 @@ def _bench(args: argparse.Namespace) -> int:
 
     results = run_bench(args.models, size=args.size, frames=frames)
     print(format_table(results))
+    return 0
+
+
+def _batch(args: argparse.Namespace) -> int:
+    from .batching import BatchInterrupted, batch
+
+    try:
+        summary = batch(
+            args.batch_job,
+            workers=args.workers,
+            ray=args.ray,
+            retries=args.retries,
+            progress=False if args.quiet else None,
+        )
+    except BatchInterrupted as stop:
+        print(stop.summary)
+        print("ukiyoe: interrupted; run the same command again to resume", file=sys.stderr)
+        return 130
+    print(summary)
+    if summary.failed:
+        print(
+            f"ukiyoe: error: {summary.failed} of {summary.total} items failed "
+            f'(status "error" in {summary.manifest})',
+            file=sys.stderr,
+        )
+        return 1
     return 0
 
 
@@ -748,6 +922,7 @@ _COMMANDS = {
     "turntable": _turntable,
     "view": _view,
     "bench": _bench,
+    "batch": _batch,
     "info": _info,
 }
 
