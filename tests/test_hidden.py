@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-import sys
-
+import hidden_fidelity
 import numpy as np
 import pytest
 import ukiyoe as ue
-from conftest import MODELS, SMALL, cube_arrays, cube_camera, cube_scene, get_model
-
-ORACLE = MODELS.parent / "oracle"
+from conftest import SMALL, cube_arrays, cube_camera, cube_scene, get_model
 
 
 def test_hidden_lines_are_strokes_of_their_own_only_when_asked(gpu: ue.AdapterInfo) -> None:
@@ -49,54 +46,25 @@ def test_hidden_lines_go_to_their_own_dashed_svg_layer(gpu: ue.AdapterInfo) -> N
     assert "stroke-dasharray" not in svg.split('<g id="object-0-hidden"', 1)[0]
 
 
-def _oracle():  # type: ignore[no-untyped-def]
-    if not (ORACLE / "oracle.py").is_file():
-        pytest.skip(f"the oracle is not at {ORACLE}")
+def _scores(path: str | None, azimuth: float, mesh: object = None) -> hidden_fidelity.HiddenScore:
+    if not (hidden_fidelity.ORACLE / "oracle.py").is_file():
+        pytest.skip(f"the oracle is not at {hidden_fidelity.ORACLE}")
     pytest.importorskip("scipy", reason="the oracle's scorer needs scipy")
-    sys.path.insert(0, str(ORACLE))
-    import oracle
-    import score
-
-    return oracle, score
-
-
-def _hidden_scores(mesh, path, azimuth: float) -> tuple[float, float]:  # type: ignore[no-untyped-def]
-    oracle, score = _oracle()
-    width, height = 1280, 720
-    truth = oracle.ground_truth(
-        path, width, height, crease_deg=45.57, azimuth=azimuth, hidden=True, mesh=mesh
-    )
-    cam = truth["camera"]
-    scene = ue.Scene()
-    scene.add_mesh(
-        mesh if mesh is not None else path,
-        lines=ue.LineStyle(crease_angle_deg=45.57, hidden_lines=True),
-    )
-    camera = ue.Camera.look_at(
-        cam["eye"],
-        cam["centre"],
-        (0, 1, 0),
-        fov_y_deg=oracle.FOV_Y_DEG,
-        near=cam["near"],
-        far=cam["far"],
-    )
-    frame = ue.Renderer(width, height).render_frame(scene, camera)
-    drawn = [s.points for s in frame.strokes if not s.visible]
-    result = score.score(drawn, truth["mask"], tol_px=2.0)
-    return result["precision"], result["recall"]
+    return hidden_fidelity.hidden_score(path, azimuth, mesh)
 
 
 @pytest.mark.parametrize("azimuth", [0.0, 120.0, 240.0])
 def test_hidden_strokes_of_the_cube_are_its_occluded_edges(
     gpu: ue.AdapterInfo, azimuth: float
 ) -> None:
-    precision, recall = _hidden_scores(cube_arrays(), None, azimuth)
-    assert precision >= 0.98 and recall >= 0.98
+    s = _scores(None, azimuth, cube_arrays())
+    assert s.precision >= 0.98 and s.recall >= 0.98
 
 
-@pytest.mark.parametrize("azimuth", [0.0, 120.0, 240.0])
-def test_hidden_strokes_of_the_teapot_match_a_ray_cast(gpu: ue.AdapterInfo, azimuth: float) -> None:
-    precision, recall = _hidden_scores(None, str(get_model("teapot")), azimuth)
-    # Recall is lower at the outline, where the reference pass's depth bias lets the first
-    # pixels of an edge passing behind it show (BENCHMARKS.md).
-    assert precision >= 0.98 and recall >= 0.94
+@pytest.mark.parametrize(("model", "azimuth"), [("teapot", 0.0), ("teapot", 120.0), ("spot", 0.0)])
+def test_hidden_strokes_match_a_ray_cast(gpu: ue.AdapterInfo, model: str, azimuth: float) -> None:
+    s = _scores(str(get_model(model)), azimuth)
+    assert s.precision >= 0.98 and s.separable_recall >= 0.98
+    # What recall misses runs under visible lines (within the tolerance of one), where the id
+    # image holds the visible edge: spot at 0 degrees is the lowest of the benchmark (0.93).
+    assert s.recall >= 0.92

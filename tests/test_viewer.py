@@ -527,6 +527,15 @@ def test_keys_and_mouse_drive_the_window(gpu: ue.AdapterInfo, xvfb: str, tmp_pat
         x.key("s")
         reset = _wait_for_new_file(shot, shot.stat().st_mtime_ns)
         assert np.array_equal(reset, first), "R did not return to the first view"
+        # E gives the selected object's folds the iron-red ink: they redden where they change.
+        x.key("e")
+        x.key("s")
+        inked = _wait_for_new_file(shot, shot.stat().st_mtime_ns)
+        changed = np.abs(inked[..., :3].astype(int) - reset[..., :3].astype(int)).sum(-1) > 30
+        assert changed.sum() > 50, "E did not change the inks"
+        redness = inked[..., 0].astype(int) - inked[..., 2].astype(int)
+        was = reset[..., 0].astype(int) - reset[..., 2].astype(int)
+        assert redness[changed].mean() > was[changed].mean() + 20
         x.resize(" fps | ", 400, 300)
         x.key("s")
         resized = _wait_for_new_file(shot, shot.stat().st_mtime_ns)

@@ -9,11 +9,12 @@ window title, with fps and per-stage timings):
 
 ===================  ==========================================================
 R / F                reset the camera / fit the scene
-O                    projection: perspective, orthographic, oblique
+O                    projection: perspective, orthographic, oblique, reverse
 1 / 2 / 3            toggle boundary / crease / silhouette lines (selected object)
 V                    hidden lines of the selected object on / off (dashed)
 Z                    width by depth of the selected object on / off (nearer thicker)
 G                    widths by kind: contour heavier than folds / uniform
+E                    inks by kind: folds in iron red / all in one ink
 K, Shift+K           taper length + / - 5 px (below 0: the brush's own)
 N, Shift+N           minimum stroke width + / - 0.5 px
 Tab                  select the next object

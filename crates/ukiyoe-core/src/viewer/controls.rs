@@ -4,7 +4,7 @@
 use crate::frame::RenderOptions;
 use crate::params::{KindWidths, LineParams, MAX_LINK_DEPTH, MAX_MISSES, MAX_SEARCH_WIDTH_PX};
 use crate::scene::Scene;
-use crate::style::{BuiltinPattern, Fill, PatternSource, Rgb, Shading, StrokeWeight};
+use crate::style::{BuiltinPattern, Fill, KindInks, PatternSource, Rgb, Shading, StrokeWeight};
 
 /// A key press, independent of the windowing library.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -56,6 +56,8 @@ pub enum Edit {
     ToggleDepthWidth,
     /// The selected object's widths by kind: a keyblock's ([`KEYBLOCK_WIDTHS`]) / uniform.
     ToggleKindWidths,
+    /// The selected object's inks by kind: folds in [`FOLD_INK`] / all in the style's ink.
+    ToggleKindInks,
     /// Steps the selected object's taper lengths (both ends) by +1 or −1 of [`TAPER_STEP_PX`];
     /// below 0 it is the brush's own again.
     StepTaper(i32),
@@ -95,6 +97,7 @@ pub const KEY_HELP: &[(&str, &str)] = &[
     ("V", "hidden lines of the selected object on / off (dashed)"),
     ("Z", "width by depth of the selected object on / off (nearer thicker)"),
     ("G", "widths by kind of the selected object: contour heavier than folds / uniform"),
+    ("E", "inks by kind of the selected object: folds in iron red / all in one ink"),
     ("K / Shift+K", "taper length + / − 5 px (below 0: the brush's own)"),
     ("N / Shift+N", "minimum stroke width + / − 0.5 px"),
     ("Tab", "select the next object"),
@@ -127,6 +130,10 @@ pub const KEYBLOCK_WIDTHS: KindWidths = KindWidths {
     crease: 0.85,
 };
 
+/// The ink that E gives the selected object's creases and boundaries: an iron-red (bengara)
+/// keyblock ink, as prints used for the inner lines of faces and hands.
+pub const FOLD_INK: Rgb = [0.55, 0.2, 0.12];
+
 /// K's step of the taper lengths, and their largest (output pixels).
 pub const TAPER_STEP_PX: f32 = 5.0;
 const MAX_TAPER_PX: f32 = 200.0;
@@ -156,6 +163,7 @@ pub fn action_for_key(key: Key, shift: bool) -> Option<Action> {
             'v' => edit(Edit::ToggleHiddenLines),
             'z' => edit(Edit::ToggleDepthWidth),
             'g' => edit(Edit::ToggleKindWidths),
+            'e' => edit(Edit::ToggleKindInks),
             'k' => edit(Edit::StepTaper(step)),
             'n' => edit(Edit::StepMinWidth(step)),
             'p' => edit(Edit::TogglePaper),
@@ -309,6 +317,22 @@ impl Controls {
                     KindWidths::default()
                 };
             }),
+            Edit::ToggleKindInks => match scene.objects.get_mut(self.selected) {
+                Some(object) => {
+                    let inks = &mut object.lines.kind_inks;
+                    *inks = if *inks == KindInks::default() {
+                        KindInks {
+                            silhouette: None,
+                            boundary: Some(FOLD_INK),
+                            crease: Some(FOLD_INK),
+                        }
+                    } else {
+                        KindInks::default()
+                    };
+                    true
+                }
+                None => false,
+            },
             Edit::StepTaper(step) => self.edit_weight(scene, |w| {
                 let next = w.taper_start_px.unwrap_or(0.0) + TAPER_STEP_PX * step as f32;
                 let taper = (next >= 0.0).then_some(next.min(MAX_TAPER_PX));
@@ -608,6 +632,11 @@ mod tests {
             scene.objects[0].lines.params.kind_widths,
             KindWidths::default()
         );
+        controls.apply(press('e', false), &mut scene, &mut options);
+        let inks = scene.objects[0].lines.kind_inks;
+        assert_eq!((inks.silhouette, inks.crease), (None, Some(FOLD_INK)));
+        controls.apply(press('e', false), &mut scene, &mut options);
+        assert_eq!(scene.objects[0].lines.kind_inks, KindInks::default());
         controls.apply(press('n', false), &mut scene, &mut options);
         assert_eq!(
             scene.objects[0].lines.weight.min_width_px,
