@@ -65,6 +65,7 @@ nav:
       - Lines, stage by stage: pipeline.md
       - Colour styles: colour.md
   - Gallery: examples.md
+  - Batch rendering: batch.md
   - Performance and coherence: performance.md
   - Command line: cli.md
   - API reference:
@@ -76,6 +77,7 @@ nav:
       - Stages: api/stages.md
       - Coherence measures: api/coherence.md
       - Viewer: api/viewer.md
+      - Batch rendering: api/batch.md
       - Errors: api/errors.md
 
 markdown_extensions:

@@ -16,6 +16,7 @@ import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from .camera import Camera
 from .frame import STAGES
@@ -32,6 +33,7 @@ __all__ = [
     "format_table",
     "run_soak",
     "format_soak",
+    "BatchBench",
     "BatchBenchResult",
     "run_batch_bench",
     "format_batch",
@@ -322,9 +324,10 @@ def _batch_inputs(folder: Path, items: int) -> tuple[list[str], int]:
 
 def run_batch_bench(
     *, size: tuple[int, int] = (640, 360), items: int = 100, ray: bool | None = None
-) -> list[BatchBenchResult]:
+) -> BatchBench:
     """``items`` items (models x views at ``size``) with 1 and 2 local workers and, when Ray
-    is installed (or ``ray`` is True), with Ray actors on a local 2-CPU instance."""
+    is installed (or ``ray`` is True), with 2 Ray actors on a local 2-CPU instance; then the
+    1-worker job run again (every item skipped), Ray's start and a bare actor call."""
     import importlib.util
     import tempfile
 
@@ -332,39 +335,94 @@ def run_batch_bench(
 
     if ray is None:
         ray = importlib.util.find_spec("ray") is not None
-    runs: list[tuple[str, int, bool]] = [("local", 1, False), ("local", 2, False)]
-    if ray:
-        runs.append(("ray", 2, True))
+    runs: list[tuple[str, int]] = [("local", 1), ("local", 2)] + ([("ray", 2)] if ray else [])
     results = []
+    bench = BatchBench()
     with tempfile.TemporaryDirectory(prefix="ukiyoe-batch-bench-") as tmp:
         inputs, views = _batch_inputs(Path(tmp), items)
-        for name, workers, on_ray in runs:
+        for name, workers in runs:
             out = Path(tmp) / f"{name}-{workers}"
             job = Job(tuple(inputs), out, views=views, sizes=(size,))
-            summary = batch(job, workers=workers, ray=True if on_ray else None, progress=False)
-            rows = [r for r in summary.rows if r["status"] == "ok"]
-            loads = [r["timings"]["load"] for r in rows]
-            first = [t for t in loads if t > 1.0]
-            written = sum((out / r["outputs"]["png"]).stat().st_size for r in rows)
-            results.append(
-                BatchBenchResult(
-                    name=name,
-                    workers=workers,
-                    items=len(rows),
-                    seconds=summary.seconds,
-                    load_ms=statistics.median(loads) if loads else 0.0,
-                    load_first_ms=statistics.median(first) if first else 0.0,
-                    render_ms=statistics.median(r["timings"]["render"] for r in rows),
-                    write_ms=statistics.median(r["timings"]["write"] for r in rows),
-                    busy=sum(r["seconds"] for r in rows) / (summary.seconds * workers),
-                    bytes_per_item=written / max(1, len(rows)),
-                )
-            )
-    return results
+            if name == "ray":
+                bench.ray_start_s, bench.ray_call_ms = _start_ray(workers)
+            try:
+                summary = batch(job, workers=workers, ray=name == "ray" or None, progress=False)
+            finally:
+                if name == "ray":
+                    import ray as ray_module  # type: ignore[import-not-found,unused-ignore]
+
+                    ray_module.shutdown()
+            results.append(_batch_result(name, workers, summary, out))
+            if name == "local" and workers == 1:
+                again = batch(job, workers=1, progress=False)
+                bench.skip_ms = 1000 * again.seconds / max(1, again.skipped)
+    bench.results = results
+    return bench
 
 
-def format_batch(results: Sequence[BatchBenchResult]) -> str:
+@dataclass
+class BatchBench:
+    """:func:`run_batch_bench`'s runs, the time per item of a run that skips everything,
+    Ray's start (``ray.init`` of a local instance) and a bare actor call's round trip."""
+
+    results: list[BatchBenchResult] = field(default_factory=list)
+    skip_ms: float = 0.0
+    ray_start_s: float = 0.0
+    ray_call_ms: float = 0.0
+
+
+def _start_ray(workers: int) -> tuple[float, float]:
+    """Starts a local Ray instance (as ``ue.batch(ray=True)`` would) and times it, then the
+    median round trip of a call to an actor that does nothing."""
+    import ray  # type: ignore[import-not-found,unused-ignore]
+
+    start = time.perf_counter()
+    ray.init(
+        num_cpus=workers,
+        include_dashboard=False,
+        log_to_driver=False,
+        logging_level="ERROR",
+        configure_logging=True,
+    )
+    started = time.perf_counter() - start
+
+    class Echo:
+        def echo(self, value: int) -> int:
+            return value
+
+    actor = ray.remote(num_cpus=0)(Echo).remote()
+    ray.get(actor.echo.remote(0))
+    calls = []
+    for i in range(200):
+        begin = time.perf_counter()
+        ray.get(actor.echo.remote(i))
+        calls.append((time.perf_counter() - begin) * 1000.0)
+    ray.kill(actor)
+    return started, statistics.median(calls)
+
+
+def _batch_result(name: str, workers: int, summary: Any, out: Path) -> BatchBenchResult:
+    rows = [r for r in summary.rows if r["status"] == "ok"]
+    loads = [r["timings"]["load"] for r in rows]
+    first = [t for t in loads if t > 1.0]
+    written = sum((out / r["outputs"]["png"]).stat().st_size for r in rows)
+    return BatchBenchResult(
+        name=name,
+        workers=workers,
+        items=len(rows),
+        seconds=summary.seconds,
+        load_ms=statistics.median(loads) if loads else 0.0,
+        load_first_ms=statistics.median(first) if first else 0.0,
+        render_ms=statistics.median(r["timings"]["render"] for r in rows),
+        write_ms=statistics.median(r["timings"]["write"] for r in rows),
+        busy=sum(r["seconds"] for r in rows) / (summary.seconds * workers),
+        bytes_per_item=written / max(1, len(rows)),
+    )
+
+
+def format_batch(bench: BatchBench) -> str:
     """A table of :func:`run_batch_bench`'s runs and Ray's overhead over the 2-worker pool."""
+    results = bench.results
     header = f"{'back end':<18} {'items':>5} {'wall s':>7} {'items/s':>8} "
     header += f"{'load 1st ms':>11} {'render ms':>9} {'write ms':>8} {'busy':>5} {'KB/item':>7}"
     lines = [header, "-" * len(header)]
@@ -375,14 +433,19 @@ def format_batch(results: Sequence[BatchBenchResult]) -> str:
             f"{r.load_first_ms:>11.1f} {r.render_ms:>9.1f} {r.write_ms:>8.1f} "
             f"{r.busy:>5.2f} {r.bytes_per_item / 1e3:>7.1f}"
         )
+    lines.append(
+        "(medians per item; load 1st = reading a model the first time a worker sees it; "
+        "busy = item time / (wall x workers))"
+    )
+    lines.append(f"a rerun with every item done: {bench.skip_ms:.2f} ms per item skipped")
     pool = next((r for r in results if r.name == "local" and r.workers == 2), None)
     on_ray = next((r for r in results if r.name == "ray"), None)
     if pool is not None and on_ray is not None:
         extra = on_ray.seconds - pool.seconds
         lines.append(
-            f"Ray over the 2-worker pool: {extra:+.2f} s wall "
-            f"({100 * extra / pool.seconds:+.0f} %, {1000 * extra / max(1, on_ray.items):+.1f} ms "
-            "per item, Ray's start-up included)"
+            f"Ray: local instance started in {bench.ray_start_s:.2f} s (not in its wall time), "
+            f"a bare actor call {bench.ray_call_ms:.2f} ms; against the 2-worker pool "
+            f"{extra:+.2f} s wall ({100 * extra / pool.seconds:+.0f} %, "
+            f"{1000 * extra / max(1, on_ray.items):+.1f} ms per item)"
         )
-    lines.append("(medians per item; load 1st = reading a model the first time a worker sees it)")
     return "\n".join(lines)

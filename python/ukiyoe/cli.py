@@ -355,7 +355,8 @@ def _parser() -> argparse.ArgumentParser:
         nargs="?",
         const=True,
         metavar="ADDRESS",
-        help="run on Ray: a local instance, or the cluster at ADDRESS (e.g. auto)",
+        help="run on Ray: a local instance, or the cluster at ADDRESS (e.g. auto; give it as "
+        "--ray=ADDRESS or after the inputs, which it would take for an address)",
     )
     batch.add_argument(
         "--retries", type=_whole(0, 100), default=1, help="tries again after a worker dies"

@@ -108,7 +108,13 @@ class LocalPool:
         """Gives ``item`` to the idle worker ``slot``."""
         conn = self._conns[slot]
         assert conn is not None
-        conn.send(item)
+        try:
+            conn.send(item)
+        except OSError:  # the worker died while idle: a fresh one takes the item
+            self.restart(slot)
+            conn = self._conns[slot]
+            assert conn is not None
+            conn.send(item)
         self._busy.add(slot)
 
     def wait(self, timeout: float | None) -> list[tuple[int, Result]]:

@@ -63,9 +63,11 @@ class BatchInterrupted(KeyboardInterrupt):
 
 
 def default_workers() -> int:
-    """Local workers when none are asked for: half the CPUs (at least 1), since each
-    software-rendering worker (lavapipe) already draws on several threads."""
-    return max(1, (os.cpu_count() or 1) // 2)
+    """Local workers when none are asked for: one per CPU. Most of an item's time is spent
+    on one thread (encoding the PNG takes about three quarters of it at 640x360 on
+    lavapipe), so a worker per CPU keeps them busy even though lavapipe's rasteriser is
+    threaded; each worker holds its own device and meshes, so fewer save memory."""
+    return max(1, os.cpu_count() or 1)
 
 
 def batch(
