@@ -479,3 +479,21 @@ def test_every_public_name_of_batching_is_documented(name: str) -> None:
                     inspect.isfunction(item) or isinstance(item, (property, classmethod))
                 ):
                     assert inspect.getdoc(item), f"{attr}.{member} has no docstring"
+
+
+def test_batch_benchmark_table() -> None:
+    from ukiyoe.bench import BatchBench, BatchBenchResult, format_batch
+
+    def result(name: str, workers: int, seconds: float) -> BatchBenchResult:
+        return BatchBenchResult(name, workers, 100, seconds, 0.0, 40.0, 20.0, 120.0, 0.9, 231e3)
+
+    bench = BatchBench(
+        [result("local", 1, 20.0), result("local", 2, 10.0), result("ray", 2, 12.5)],
+        skip_ms=1.2,
+        ray_start_s=4.5,
+        ray_call_ms=1.7,
+    )
+    text = format_batch(bench)
+    assert "local, 2 workers     100   10.00    10.00" in text
+    assert "+2.50 s wall (+25 %, +25.0 ms per item)" in text
+    assert "1.20 ms per item skipped" in text
