@@ -85,7 +85,16 @@ def test_a_chain_that_stays_visible_keeps_its_id_direction_and_brush_place(
             assert at == sorted(at), f"stroke {old.id} runs the other way"
             if at[0] == 0:
                 assert int(new.edges[0]) == edges[0], f"stroke {old.id}: the head moved"
-            slide = float(np.abs(new.edge_arc_px[at] - old.edge_arc_px).max())
+            # The brush place of each edge drawn whole in both frames: an end edge's drawn part
+            # may grow or shrink (a held end, an end coming out along new edges).
+            whole = [
+                i for i, a in enumerate(at) if 0 < i < len(at) - 1 and 0 < a < len(new.edges) - 1
+            ]
+            slide = float(
+                np.abs(new.edge_arc_px[[at[i] for i in whole]] - old.edge_arc_px[whole]).max(
+                    initial=0.0
+                )
+            )
             assert slide <= 0.5, f"stroke {old.id}: the brush slid {slide:.2f} px"
             kept += 1
     # Strokes may still join where a link becomes allowed; nearly all keep their id.

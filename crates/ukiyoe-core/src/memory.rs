@@ -9,7 +9,8 @@
 //! its brush coordinate origin is chosen by a robust vote (the median) over the shared edges,
 //! so that they keep their place along the brush. An end on the same edge as last frame stays
 //! where it was along the edge while the traced end is within [`END_HOLD_PX`] of it, and
-//! otherwise follows it at that distance, a few pixels a frame at most. A short chain that
+//! otherwise follows it at that distance, a few pixels a frame at most; an end that grew past
+//! its old edge comes out along the new edges as slowly. A short chain that
 //! shares no edge with the frame before waits a frame before it is drawn, so pieces of an
 //! outline that flash into the id image for one frame do not blink.
 
@@ -45,6 +46,15 @@ const END_STEP_PX: f32 = 2.0;
 /// Beyond this (output pixels along the edge) an end has moved for real (its visible part
 /// grew or shrank) and is taken as traced.
 const END_SNAP_PX: f32 = 8.0;
+
+/// A chain that grew at an end by more than this (output pixels of path) since last frame is
+/// drawn as traced; less, and its end comes out along the new edges at most
+/// [`END_STEP_PX`] a frame, [`END_HOLD_PX`] behind the traced end.
+const GROWTH_SNAP_PX: f32 = 32.0;
+
+/// How many edges (from an end inwards) are looked through for the edge a chain ended on
+/// last frame.
+const GROWTH_MAX_EDGES: usize = 8;
 
 /// Ends on edges shorter than this (output pixels) are not held.
 const MIN_EDGE_PX: f32 = 0.01;
@@ -148,6 +158,11 @@ impl ObjectChains {
     /// Whether local edge `edge` was in one of the chains.
     pub fn remembers(&self, edge: u32) -> bool {
         self.places_of(edge).next().is_some()
+    }
+
+    /// Whether local edge `edge` was in one of the chains that were drawn.
+    fn drew(&self, edge: u32) -> bool {
+        self.places_of(edge).any(|(c, _)| self.chains[c].drawn)
     }
 }
 
@@ -281,10 +296,24 @@ impl ChainMemory {
                                 continue;
                             };
                             let old_k = side.edge_index(old.edges.len());
-                            let same_end = old.edges.get(old_k) == Some(&local(e))
-                                && old.reversed.get(old_k) == p.edge_reversed.get(k);
-                            if let (true, Some(ab)) = (same_end, edge_pixels(local(e))) {
+                            let (Some(&old_end), Some(&old_reversed)) =
+                                (old.edges.get(old_k), old.reversed.get(old_k))
+                            else {
+                                continue;
+                            };
+                            let Some(ab) = edge_pixels(old_end) else {
+                                continue;
+                            };
+                            let same_end = old_end == local(e)
+                                && p.edge_reversed.get(k) == Some(&old_reversed);
+                            if same_end {
                                 hold_end(p, side, ab, held);
+                            } else {
+                                let growth = Growth {
+                                    was_end: &|e, r| local(e) == old_end && r == old_reversed,
+                                    was_drawn: &|e| previous.drew(local(e)),
+                                };
+                                hold_growth(p, side, &growth, ab, held);
                             }
                         }
                     }
@@ -458,6 +487,105 @@ fn hold_end(p: &mut Polyline, side: End, ab: [Vec2; 2], held: f32) {
         // Along the edge only, so an end that did not move stays exactly where it was traced.
         let shift = wanted.clamp(low, high) - now;
         p.points[end] += (ab[1] - ab[0]) * (shift / length);
+    }
+}
+
+/// What a chain's growth is told of the previous frame, by global edge id.
+struct Growth<'a> {
+    /// Whether the edge, run this way (reversed or not), is the one the chain ended on.
+    was_end: &'a dyn Fn(u32, bool) -> bool,
+    /// Whether the edge was in a chain that was drawn.
+    was_drawn: &'a dyn Fn(u32) -> bool,
+}
+
+/// Where a chain has grown at its `side` end past the edge it ended on last frame (the first
+/// edge from that end for which `was_end` holds, projected to `ab`, where the end lay at
+/// fraction `held`) into edges no stroke drew then, cuts it so that its end comes out from where
+/// it was at most [`END_STEP_PX`] a frame, staying [`END_HOLD_PX`] behind the traced end;
+/// growth beyond [`GROWTH_SNAP_PX`] is taken as traced. (Joined to another chain, it keeps
+/// what that one drew.)
+fn hold_growth(p: &mut Polyline, side: End, growth: &Growth<'_>, ab: [Vec2; 2], held: f32) {
+    if side == End::First {
+        p.reverse();
+        let turned = Growth {
+            was_end: &|e, r| (growth.was_end)(e, !r),
+            was_drawn: growth.was_drawn,
+        };
+        hold_growth(p, End::Last, &turned, ab, held);
+        p.reverse();
+        return;
+    }
+    let count = p.edges.len();
+    let Some(j) = (1..count.min(GROWTH_MAX_EDGES + 1))
+        .map(|m| count - 1 - m)
+        .find(|&j| (growth.was_end)(p.edges[j], p.edge_reversed[j]))
+    else {
+        return;
+    };
+    if p.edges[j + 1..].iter().any(|&e| (growth.was_drawn)(e)) {
+        return;
+    }
+    let before = ab[0].lerp(ab[1], held);
+    let [from, to] = p.edge_spans[j].map(|i| i as usize);
+    let mut arc = 0.0;
+    let mut best = (f32::INFINITY, 0.0);
+    for k in 1..p.points.len() {
+        let (a, b) = (p.points[k - 1], p.points[k]);
+        let length = a.distance(b);
+        if (from + 1..=to).contains(&k) && length > 0.0 {
+            let t = ((before - a).dot(b - a) / (length * length)).clamp(0.0, 1.0);
+            let d = before.distance_squared(a.lerp(b, t));
+            if d < best.0 {
+                best = (d, arc + t * length);
+            }
+        }
+        arc += length;
+    }
+    let (was, now) = (best.1, arc);
+    let grown = now - was;
+    if !best.0.is_finite() || !(0.0..=GROWTH_SNAP_PX).contains(&grown) {
+        return;
+    }
+    cut_last(p, was + (grown - END_HOLD_PX).clamp(0.0, END_STEP_PX));
+}
+
+/// Shortens `p` to its first `keep` pixels of path (the last point moved to that place), with
+/// the edges that then have no part of it left dropped.
+fn cut_last(p: &mut Polyline, keep: f32) {
+    let mut arc = 0.0;
+    for k in 1..p.points.len() {
+        let (a, b) = (p.points[k - 1], p.points[k]);
+        let length = a.distance(b);
+        if arc + length >= keep {
+            let t = if length > 0.0 {
+                (keep - arc) / length
+            } else {
+                0.0
+            };
+            // No point twice: a cut at a point ends there.
+            let last = if t > 0.0 {
+                p.points.truncate(k + 1);
+                p.points[k] = a.lerp(b, t);
+                k as u32
+            } else {
+                p.points.truncate(k);
+                k as u32 - 1
+            };
+            let kept = p
+                .edge_spans
+                .iter()
+                .take_while(|s| s[0] < last)
+                .count()
+                .max(1);
+            p.edges.truncate(kept);
+            p.edge_reversed.truncate(kept);
+            p.edge_spans.truncate(kept);
+            if let Some(span) = p.edge_spans.last_mut() {
+                span[1] = span[1].min(last);
+            }
+            return;
+        }
+        arc += length;
     }
 }
 
@@ -654,18 +782,54 @@ mod tests {
         memory.carry(&scene, &edges(), &flat(&scene), &mut first);
         assert_eq!((first[0].id, first[0].arc_origin_px), (1, 0.0));
         assert_eq!(first[0].edge_arc_px, vec![0.0, 10.0, 20.0]);
-        // One more edge in front: the old edges keep their coordinates.
+        // One more edge in front: the old edges keep their coordinates, and the head comes
+        // out along the new edge a step a frame.
         let mut second = vec![line(10.0, &[2, 3, 4, 5])];
         memory.carry(&scene, &edges(), &flat(&scene), &mut second);
         assert_eq!(second[0].id, 1);
-        assert_eq!(second[0].arc_origin_px, -10.0);
-        assert_eq!(second[0].edge_arc_px, vec![-10.0, 0.0, 10.0, 20.0]);
+        assert_eq!(second[0].points[0].x, 20.0 - END_STEP_PX);
+        assert_eq!(second[0].arc_origin_px, -END_STEP_PX);
+        assert_eq!(second[0].edge_arc_px, vec![-END_STEP_PX, 0.0, 10.0, 20.0]);
         // The chain is 1, 2, 3, 4 (local ids), travelled from each edge's end 0.
         let previous = memory.previous(0, &scene.objects[0]).unwrap();
         let ends = scene.objects[0].mesh.edges().edges()[2].v;
         assert_eq!(previous.neighbour_at(2, ends, ends[0]), Some((1, 1)));
         assert_eq!(previous.neighbour_at(2, ends, ends[1]), Some((3, 0)));
         assert!(previous.remembers(1) && !previous.remembers(0));
+    }
+
+    #[test]
+    fn a_grown_end_comes_out_a_step_a_frame_unless_it_grew_far_or_joined_a_drawn_chain() {
+        let scene = scene();
+        // The edges from x = 10 k to 10 k + 10.
+        let strip: Vec<u32> = (0..5).map(|k| edge_between(&scene, k, k + 1)).collect();
+        let traced = |from: usize| line(10.0 * from as f32, &strip[from..]);
+        let head_after = |p: Polyline, memory: &mut ChainMemory| {
+            let mut p = vec![p];
+            memory.carry(&scene, &edges(), &flat(&scene), &mut p);
+            memory.set_drawn(p.iter().map(|p| p.id));
+            (p[0].points[0].x, p[0].edges.len())
+        };
+        let mut memory = ChainMemory::default();
+        assert_eq!(head_after(traced(4), &mut memory), (40.0, 1));
+        // Grown by two edges (20 px): out by a step a frame, the hold behind at the last.
+        assert_eq!(head_after(traced(2), &mut memory), (38.0, 2));
+        for x in [36.0, 34.0, 32.0, 30.0, 28.0, 26.0, 24.0, 22.0] {
+            assert_eq!(head_after(traced(2), &mut memory).0, x);
+        }
+        assert_eq!(head_after(traced(2), &mut memory), (22.0, 3));
+        // Farther than the snap in one frame: taken as traced.
+        let mut memory = ChainMemory::default();
+        let mut short = traced(4);
+        short.points[0].x = 48.0;
+        head_after(short, &mut memory);
+        assert_eq!(head_after(traced(0), &mut memory), (0.0, 5));
+        // Joined to a chain drawn last frame: what that one drew stays.
+        let mut memory = ChainMemory::default();
+        let mut apart = vec![line(0.0, &strip[..2]), traced(3)];
+        memory.carry(&scene, &edges(), &flat(&scene), &mut apart);
+        memory.set_drawn(apart.iter().map(|p| p.id));
+        assert_eq!(head_after(traced(0), &mut memory), (0.0, 5));
     }
 
     #[test]
