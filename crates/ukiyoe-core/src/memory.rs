@@ -457,7 +457,8 @@ fn end_along(p: &Polyline, side: End, ab: [Vec2; 2]) -> Option<f32> {
 /// Moves the `side` end of `p` (on an edge projected to `ab`) to where it was last frame
 /// (`held`, fraction along the edge) while the traced end is within [`END_HOLD_PX`] of it,
 /// else to that distance behind the traced end; it stays between the edge's outer vertex and
-/// a pixel short of the path's next point. An end that moved more than [`END_SNAP_PX`] stays.
+/// a pixel short of the path's next point. An end that moved in by more than [`END_SNAP_PX`],
+/// or out by more than [`GROWTH_SNAP_PX`], stays where it was traced.
 fn hold_end(p: &mut Polyline, side: End, ab: [Vec2; 2], held: f32) {
     let Some(traced) = end_along(p, side, ab) else {
         return;
@@ -468,7 +469,9 @@ fn hold_end(p: &mut Polyline, side: End, ab: [Vec2; 2], held: f32) {
     let length = ab[0].distance(ab[1]);
     let (now, before) = (traced * length, held * length);
     let moved = now - before;
-    if moved.abs() > END_SNAP_PX {
+    let inner_at = fraction_along(ab, p.points[inner]) * length;
+    let grown = if inner_at > now { -moved } else { moved };
+    if moved.abs() > END_SNAP_PX && !(0.0..=GROWTH_SNAP_PX).contains(&grown) {
         return;
     }
     let wanted = if moved.abs() <= END_HOLD_PX {
@@ -477,7 +480,6 @@ fn hold_end(p: &mut Polyline, side: End, ab: [Vec2; 2], held: f32) {
         let behind = now - END_HOLD_PX.copysign(moved);
         before + (behind - before).clamp(-END_STEP_PX, END_STEP_PX)
     };
-    let inner_at = fraction_along(ab, p.points[inner]) * length;
     let (low, high) = if inner_at > now {
         (0.0, inner_at - 1.0)
     } else {
@@ -901,10 +903,11 @@ mod tests {
         assert_eq!(end_after(17.0, &mut memory), 17.0 - END_HOLD_PX);
         assert_eq!(end_after(11.5, &mut memory), 11.5 + END_HOLD_PX);
         assert_eq!(end_after(18.5, &mut memory), 13.5 + END_STEP_PX);
-        // Moved for real: taken as traced.
+        // Moved in for real: taken as traced; out, it comes out a step a frame.
         memory.clear();
-        assert_eq!(end_after(19.0, &mut memory), 19.0);
         assert_eq!(end_after(10.5, &mut memory), 10.5);
+        assert_eq!(end_after(19.0, &mut memory), 19.0);
+        assert_eq!(end_after(10.5, &mut memory), 19.0 - END_STEP_PX);
     }
 
     #[test]
