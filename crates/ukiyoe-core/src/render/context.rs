@@ -129,6 +129,8 @@ pub(crate) struct Opened<S> {
     pub adapter: wgpu::Adapter,
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
+    /// The viewer's surface; nothing (and unread) for an offscreen renderer.
+    #[cfg_attr(not(feature = "viewer"), allow(dead_code))]
     pub state: S,
 }
 
