@@ -3,6 +3,8 @@
 //! memory of the previous frame (see [`crate::memory`]) chains are seeded where they were and
 //! prefer their previous neighbours, so they hold still from frame to frame.
 
+use std::collections::hash_map::{Entry, HashMap};
+
 use glam::{Vec2, Vec3};
 
 use crate::camera::Projector;
@@ -718,36 +720,45 @@ enum End {
     Tail = 1,
 }
 
-/// The open polyline ends of a frame by (object, vertex); ends added after
-/// [`OpenEnds::sort`] are searched one by one (joins add few).
+/// The open polyline ends of a frame by (object, vertex), each vertex's in the order they
+/// were added (a search from an end takes the first it meets).
+#[derive(Default)]
 struct OpenEnds {
-    ends: Vec<((usize, u32), usize, End)>,
-    sorted: usize,
+    /// (polyline, end, the next entry at the same vertex or [`OpenEnds::LAST`]).
+    entries: Vec<(usize, End, u32)>,
+    /// Per vertex: its first and last entries.
+    at_vertex: HashMap<(usize, u32), (u32, u32)>,
 }
 
 impl OpenEnds {
-    fn push(&mut self, vertex: (usize, u32), polyline: usize, end: End) {
-        self.ends.push((vertex, polyline, end));
-    }
+    const LAST: u32 = u32::MAX;
 
-    fn sort(&mut self) {
-        self.ends.sort_unstable_by_key(|e| (e.0, e.1, e.2 as u8));
-        self.sorted = self.ends.len();
+    fn push(&mut self, vertex: (usize, u32), polyline: usize, end: End) {
+        let k = self.entries.len() as u32;
+        self.entries.push((polyline, end, Self::LAST));
+        match self.at_vertex.entry(vertex) {
+            Entry::Occupied(mut o) => {
+                let last = &mut o.get_mut().1;
+                self.entries[*last as usize].2 = k;
+                *last = k;
+            }
+            Entry::Vacant(v) => {
+                v.insert((k, k));
+            }
+        }
     }
 
     /// The ends at `vertex`.
     fn at(&self, vertex: (usize, u32)) -> impl Iterator<Item = (usize, End)> + '_ {
-        let sorted = &self.ends[..self.sorted];
-        let from = sorted.partition_point(|e| e.0 < vertex);
-        sorted[from..]
-            .iter()
-            .take_while(move |e| e.0 == vertex)
-            .chain(
-                self.ends[self.sorted..]
-                    .iter()
-                    .filter(move |e| e.0 == vertex),
-            )
-            .map(|e| (e.1, e.2))
+        let mut k = self
+            .at_vertex
+            .get(&vertex)
+            .map_or(Self::LAST, |&(first, _)| first);
+        std::iter::from_fn(move || {
+            let &(polyline, end, next) = self.entries.get(k as usize)?;
+            k = next;
+            Some((polyline, end))
+        })
     }
 }
 
@@ -788,10 +799,8 @@ impl Linker<'_> {
     /// the linker steps over lost edges), and again from the joined polyline's new end.
     fn join_ends(&mut self) {
         let mut alive = vec![true; self.out.len()];
-        let mut ends = OpenEnds {
-            ends: Vec::new(),
-            sorted: 0,
-        };
+        let mut balance: Vec<i64> = (0..self.out.len()).map(|i| self.balance(i)).collect();
+        let mut ends = OpenEnds::default();
         for i in 0..self.out.len() {
             for end in [End::Head, End::Tail] {
                 if self.open[i][end as usize] {
@@ -801,19 +810,20 @@ impl Linker<'_> {
                 }
             }
         }
-        ends.sort();
         for i in 0..self.out.len() {
             for end in [End::Tail, End::Head] {
                 while alive[i] && self.open[i][end as usize] {
-                    let Some((j, other)) = self.partner(i, end, &alive, &ends) else {
+                    let Some((j, other)) = self.partner(i, end, &alive, &balance, &ends) else {
                         break;
                     };
                     let mut joined = std::mem::take(&mut self.out[j]);
                     alive[j] = false;
                     // Orient the partner to run on from `end`.
-                    if (end == End::Tail) == (other == End::Tail) {
+                    let turned = (end == End::Tail) == (other == End::Tail);
+                    if turned {
                         joined.reverse();
                     }
+                    balance[i] += if turned { -balance[j] } else { balance[j] };
                     let far = self.open[j][other.other() as usize];
                     let mine = std::mem::take(&mut self.out[i]);
                     self.out[i] = match end {
@@ -836,6 +846,7 @@ impl Linker<'_> {
                 }
             }
         }
+
         let mut k = 0;
         self.out.retain(|_| {
             k += 1;
@@ -843,12 +854,32 @@ impl Linker<'_> {
         });
     }
 
-    /// The first open end of another live polyline that `end` of polyline `i` may link to.
+    /// How many more of polyline `i`'s edges run the way they ran in the previous frame than
+    /// against it (0 without memory): above 0, turning it round would run it against them.
+    fn balance(&self, i: usize) -> i64 {
+        let line = &self.out[i];
+        let o = self.objects[self.out_objects[i]];
+        let Some(previous) = o.previous else {
+            return 0;
+        };
+        line.edges
+            .iter()
+            .zip(&line.edge_reversed)
+            .filter_map(|(&e, &reversed)| {
+                let was = previous.travelled_reversed(e.checked_sub(o.id_offset + 1)?)?;
+                Some(if was == reversed { 1 } else { -1 })
+            })
+            .sum()
+    }
+
+    /// The first open end of another live polyline that `end` of polyline `i` may link to
+    /// (`balance` as [`Linker::balance`], kept up to date through the joins).
     fn partner(
         &mut self,
         i: usize,
         end: End,
         alive: &[bool],
+        balance: &[i64],
         ends: &OpenEnds,
     ) -> Option<(usize, End)> {
         let object = self.out_objects[i];
@@ -858,22 +889,6 @@ impl Linker<'_> {
         let cos_max = o.params.max_angle_rad.cos();
         let max_skip_sq = o.params.max_skip_px * o.params.max_skip_px;
         let stamp = self.new_stamp();
-        let turned_against = |k: usize| {
-            o.previous.is_some_and(|p| {
-                let line = &self.out[k];
-                let mut balance = 0i64;
-                for (&e, &reversed) in line.edges.iter().zip(&line.edge_reversed) {
-                    let was = e
-                        .checked_sub(o.id_offset + 1)
-                        .and_then(|x| p.travelled_reversed(x));
-                    if let Some(was) = was {
-                        // Turned round, the edge runs `!reversed`.
-                        balance += if was != reversed { -1 } else { 1 };
-                    }
-                }
-                balance > 0
-            })
-        };
         let mut frontier = std::mem::take(&mut self.frontier);
         let mut next = std::mem::take(&mut self.next);
         frontier.clear();
@@ -885,13 +900,15 @@ impl Linker<'_> {
             while k < frontier.len() {
                 let u = frontier[k];
                 k += 1;
+                // Where `u` projects, once it is needed.
+                let mut at_u = None;
                 for (j, other) in ends.at((object, u)) {
                     if j == i || !alive[j] || !self.open[j][other as usize] {
                         continue;
                     }
                     // Meeting head to head or tail to tail, the partner is turned round: not
                     // when that runs it against the way its edges ran in the previous frame.
-                    if (end == End::Tail) == (other == End::Tail) && turned_against(j) {
+                    if (end == End::Tail) == (other == End::Tail) && balance[j] > 0 {
                         continue;
                     }
                     let Some((w, d, q)) = self.end_of(j, other) else {
@@ -921,7 +938,8 @@ impl Linker<'_> {
                     let far = if ends[0] == u { ends[1] } else { ends[0] };
                     // A partner's end must lie within the skip of this one: no need to look
                     // farther.
-                    match o.vertices.and_then(|v| Some((v.pixel(u)?, v.pixel(far)?))) {
+                    let at_u = *at_u.get_or_insert_with(|| o.vertices.and_then(|v| v.pixel(u)));
+                    match at_u.zip(o.vertices.and_then(|v| v.pixel(far))) {
                         Some((_, b)) if point.distance_squared(b) > max_skip_sq => {}
                         Some((a, b)) if a.distance(b) < SUB_PIXEL_PX => frontier.push(far),
                         _ => next.push(far),

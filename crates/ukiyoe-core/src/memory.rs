@@ -90,40 +90,54 @@ pub struct ObjectChains {
     mesh: u64,
     params: LineParams,
     chains: Vec<RememberedChain>,
-    /// (local edge id, chain, position in it) for every edge of every chain, sorted (an edge
-    /// traced in pieces is in several chains).
-    places: Vec<(u32, u32, u32)>,
+    /// Where each local edge lies in the chains, (chain, position) in chain order, for edge
+    /// `e` at `places[place_start[e]..place_start[e + 1]]` (an edge traced in pieces is in
+    /// several chains): looked up for every edge the linker and the carry touch, so indexed
+    /// by edge rather than searched.
+    place_start: Vec<u32>,
+    places: Vec<(u32, u32)>,
 }
 
 impl ObjectChains {
     fn new(mesh: u64, params: LineParams, chains: Vec<RememberedChain>) -> Self {
-        let mut places: Vec<(u32, u32, u32)> = chains
-            .iter()
-            .enumerate()
-            .flat_map(|(c, chain)| {
-                chain
-                    .edges
-                    .iter()
-                    .enumerate()
-                    .map(move |(k, &e)| (e, c as u32, k as u32))
-            })
-            .collect();
-        places.sort_unstable();
+        let edges = || chains.iter().flat_map(|chain| chain.edges.iter().copied());
+        let slots = edges().max().map_or(0, |e| e as usize + 1);
+        // Counts, summed into where each edge's places end, then filled backwards so that
+        // each entry ends where its edge's places begin.
+        let mut place_start = vec![0u32; slots + 1];
+        for e in edges() {
+            place_start[e as usize] += 1;
+        }
+        for k in 1..place_start.len() {
+            place_start[k] += place_start[k - 1];
+        }
+        let mut places = vec![(0, 0); place_start[slots] as usize];
+        for (c, chain) in chains.iter().enumerate().rev() {
+            for (k, &e) in chain.edges.iter().enumerate().rev() {
+                let slot = &mut place_start[e as usize];
+                *slot -= 1;
+                places[*slot as usize] = (c as u32, k as u32);
+            }
+        }
         Self {
             mesh,
             params,
             chains,
+            place_start,
             places,
         }
     }
 
     /// Where local edge `edge` was: (chain, position) in chain order.
     fn places_of(&self, edge: u32) -> impl Iterator<Item = (usize, usize)> + '_ {
-        let from = self.places.partition_point(|p| p.0 < edge);
-        self.places[from..]
+        let e = edge as usize;
+        let span = match (self.place_start.get(e), self.place_start.get(e + 1)) {
+            (Some(&from), Some(&to)) => from as usize..to as usize,
+            _ => 0..0,
+        };
+        self.places[span]
             .iter()
-            .take_while(move |p| p.0 == edge)
-            .map(|&(_, c, k)| (c as usize, k as usize))
+            .map(|&(c, k)| (c as usize, k as usize))
     }
 
     /// The chains, in the order they were linked.
