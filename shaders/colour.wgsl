@@ -25,8 +25,7 @@ const PAPER_SHOW_THROUGH: f32 = 0.55;
 const PAPER_MEAN_LUMA: f32 = 0.905;
 
 struct ColourOut {
-    // Invariant: with no depth bias the reference pass's depth equals this pass's exactly.
-    @builtin(position) @invariant clip: vec4<f32>,
+    @builtin(position) clip: vec4<f32>,
     // Sphere normal (eq. 10): from the object centre to the vertex, in world space.
     @location(0) sphere_normal: vec3<f32>,
     // Gouraud shading factor of eq. 10.
@@ -62,6 +61,22 @@ fn vs_colour(@location(0) position: vec3<f32>) -> ColourOut {
 
 @fragment
 fn fs_colour(in: ColourOut) -> @location(0) vec4<f32> {
+    return colour_block(in);
+}
+
+struct ColourAndDepth {
+    @location(0) colour: vec4<f32>,
+    @location(1) reference_depth: f32,
+}
+
+// At reference scale 1 the colour pass also lays down the reference pass's biased depth, so
+// the meshes are rasterised once a frame (render/renderer.rs).
+@fragment
+fn fs_colour_and_depth(in: ColourOut) -> ColourAndDepth {
+    return ColourAndDepth(colour_block(in), reference_depth(in.clip));
+}
+
+fn colour_block(in: ColourOut) -> vec4<f32> {
     let px = in.clip.xy;
     let from_centre = px - object_data.centre_px;
     let noise = textureSample(noise_texture, repeat_sampler, from_centre / object_data.noise_tile_px).r;

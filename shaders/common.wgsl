@@ -16,9 +16,11 @@ struct FrameUniforms {
     // World position of the camera centre.
     eye: vec4<f32>,
     paper: u32,
+    // The reference depth's bias (RenderOptions): steps of Depth32Float at the fragment's
+    // depth, and multiples of the face's depth slope per pixel.
+    depth_bias: f32,
+    depth_bias_slope: f32,
     _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
 }
 
 struct ObjectUniforms {
@@ -66,6 +68,18 @@ struct ObjectUniforms {
 // Group 1 holds the objects' values: as a uniform at a dynamic offset, one object a draw, in
 // passes that read them in every fragment (colour, plain), or as a storage array indexed by
 // the instance or a vertex attribute in passes that read them per vertex (reference, strokes).
+
+// The depth the edges are tested against (LessEqual) where a face covers a pixel: its own,
+// pushed away as the polygon offset of Vulkan would (a constant number of the depth format's
+// steps at that depth, plus a multiple of the face's steepest depth change per pixel), so that
+// the face's own edges are not hidden by it. It is written beside the colour pass's exact
+// depth rather than being the depth buffer, so faces keep their exact depth and occlusion.
+fn reference_depth(fragment: vec4<f32>) -> f32 {
+    let z = fragment.z;
+    let slope = max(abs(dpdx(z)), abs(dpdy(z)));
+    // z 2^-23 is between one and two steps of Depth32Float at z: cheaper than its exponent.
+    return z + (frame_data.depth_bias * 1.1920929e-7) * z + frame_data.depth_bias_slope * slope;
+}
 
 // Output pixels (y down) to clip space: the inverse of camera::PixelGrid::ndc_to_pixel.
 fn pixel_to_clip(p: vec2<f32>) -> vec4<f32> {

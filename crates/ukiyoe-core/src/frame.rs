@@ -7,9 +7,11 @@ use crate::style::Rgb;
 
 /// Milliseconds of wall-clock time spent in each stage of one frame, as the CPU sees it.
 ///
-/// The GPU colour pass is submitted before the reference image is read back and analysed, so it
-/// draws while the CPU works: `colour` is its recording and submission, and its drawing time is
-/// paid where the frame next waits for the GPU (in `strokes`).
+/// `colour` is the colour pass's recording and submission; its drawing is paid where the frame
+/// next waits for the GPU. At reference scale 1 the colour pass also draws the reference
+/// pass's biased depth, so it is drawn before the edges, in `reference`; at other scales it is
+/// submitted before the reference image is read back and analysed, draws while the CPU works,
+/// and is paid in `strokes`.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Timings {
     pub important_edges: f64,
@@ -85,7 +87,9 @@ pub struct RenderOptions {
     pub paper: bool,
     /// Background colour where there is no paper.
     pub background: Rgb,
-    /// Constant depth bias pushing meshes away in the reference pass (against z-fighting).
+    /// Constant depth bias pushing meshes away in the reference pass (against z-fighting of
+    /// edges with their own faces), in steps of the depth format at the face's depth; the
+    /// faces' own depth, which decides what covers what in the colour blocks, is exact.
     pub depth_bias: i32,
     /// Slope-scaled part of that bias.
     pub depth_bias_slope: f32,

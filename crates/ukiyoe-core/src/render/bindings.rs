@@ -24,6 +24,8 @@ pub(crate) struct Layouts {
     pub objects: wgpu::BindGroupLayout,
     pub texture: wgpu::BindGroupLayout,
     pub id_texture: wgpu::BindGroupLayout,
+    /// An R32Float texture, read with `textureLoad` (the reference pass's biased depth).
+    pub float_texture: wgpu::BindGroupLayout,
 }
 
 fn texture_entry(binding: u32, sample_type: wgpu::TextureSampleType) -> wgpu::BindGroupLayoutEntry {
@@ -101,6 +103,13 @@ impl Layouts {
             id_texture: device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
                 label: Some("id texture"),
                 entries: &[texture_entry(0, wgpu::TextureSampleType::Uint)],
+            }),
+            float_texture: device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("float texture"),
+                entries: &[texture_entry(
+                    0,
+                    wgpu::TextureSampleType::Float { filterable: false },
+                )],
             }),
         }
     }

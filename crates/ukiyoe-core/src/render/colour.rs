@@ -11,7 +11,7 @@ use super::pipelines::{
     build_pipeline, output_constants, target, triangles, FormatPipelines, PipelineKey,
     PipelineParts, SceneDraw,
 };
-use super::reference::depth_stencil;
+use super::reference::{biased_depth_target, depth_stencil};
 
 /// Pipeline variants, one per fill (Bokashi 2 twice, per vertex and per fragment).
 mod variant {
@@ -20,6 +20,8 @@ mod variant {
     pub const BOKASHI1: u32 = 2;
     pub const BOKASHI2_GOURAUD: u32 = 3;
     pub const BOKASHI2_PHONG: u32 = 4;
+    /// Added to a fill's number: the pipeline also writes the reference pass's biased depth.
+    pub const WITH_BIASED_DEPTH: u32 = 8;
 }
 
 fn variant_of(fill: &Fill) -> u32 {
@@ -49,9 +51,17 @@ fn build(
     layout: &wgpu::PipelineLayout,
     key: PipelineKey,
 ) -> wgpu::RenderPipeline {
+    let biased_depth = key.variant & variant::WITH_BIASED_DEPTH != 0;
+    let fill_variant = key.variant & !variant::WITH_BIASED_DEPTH;
     // `FILL` in colour.wgsl numbers the fills as the variants do, Bokashi 2 being 3 for both.
-    let fill = key.variant.min(variant::BOKASHI2_GOURAUD);
-    let phong = key.variant == variant::BOKASHI2_PHONG;
+    let fill = fill_variant.min(variant::BOKASHI2_GOURAUD);
+    let phong = fill_variant == variant::BOKASHI2_PHONG;
+    let [colour] = target(key.format, None);
+    let targets = [colour, biased_depth_target(wgpu::ColorWrites::ALL)];
+    let fragment: (&str, &[_]) = match biased_depth {
+        true => ("fs_colour_and_depth", &targets),
+        false => ("fs_colour", &targets[..1]),
+    };
     let [linear] = output_constants(key.format);
     let constants = [
         linear,
@@ -67,14 +77,9 @@ fn build(
             vertex_entry: "vs_colour",
             buffers: &[Some(POSITION_LAYOUT)],
             primitive: triangles(key.cull),
-            // LessEqual: the front surface must pass against the reference depth it may start
-            // from, which equals its own depth when the bias is 0.
-            depth_stencil: Some(depth_stencil(
-                Default::default(),
-                true,
-                wgpu::CompareFunction::LessEqual,
-            )),
-            fragment: Some(("fs_colour", &target(key.format, None))),
+            // LessEqual: of faces at equal depth, the last drawn shows.
+            depth_stencil: Some(depth_stencil(true, wgpu::CompareFunction::LessEqual)),
+            fragment: Some(fragment),
             constants: &constants,
         },
     )
@@ -89,14 +94,20 @@ impl ColourPass {
     }
 
     /// Draws the objects of `order` with their uniform slots, fills and patterns (user images
-    /// must have been prepared in `bindings`).
+    /// must have been prepared in `bindings`), and their biased depth into the pass's second
+    /// target when `biased_depth`.
     pub fn draw(
         &mut self,
         device: &wgpu::Device,
         pass: &mut wgpu::RenderPass<'_>,
         format: wgpu::TextureFormat,
         draw: &SceneDraw<'_>,
+        biased_depth: bool,
     ) {
+        let with_depth = match biased_depth {
+            true => variant::WITH_BIASED_DEPTH,
+            false => 0,
+        };
         let bindings = draw.bindings;
         pass.set_bind_group(0, &bindings.frame, &[]);
         for (index, object, mesh) in draw.objects() {
@@ -114,7 +125,7 @@ impl ColourPass {
             let key = PipelineKey {
                 format,
                 cull: mesh.cull,
-                variant: variant_of(&object.colour.fill),
+                variant: variant_of(&object.colour.fill) + with_depth,
             };
             pass.set_pipeline(&self.pipelines.get(device, key));
             pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);

@@ -14,7 +14,10 @@ pub(crate) struct FrameUniforms {
     pub background: [f32; 4],
     pub eye: [f32; 4],
     pub paper: u32,
-    pub _pad: [u32; 3],
+    /// The reference depth's bias: `RenderOptions::depth_bias` and `depth_bias_slope`.
+    pub depth_bias: f32,
+    pub depth_bias_slope: f32,
+    pub _pad: u32,
 }
 
 /// Per-object values: bind group 1, as one uniform slot per object or a storage array of them.

@@ -9,12 +9,14 @@ use super::context::RenderContext;
 use super::pipelines::{
     build_pipeline, output_constants, target, FormatPipelines, PipelineKey, PipelineParts,
 };
-use super::reference::depth_stencil;
+use super::reference::{biased_depth_target, depth_stencil};
 
 /// Variants: drawn alone, or inside the colour pass's render pass (with its depth attachment,
-/// which it neither tests nor writes).
+/// which it neither tests nor writes, and maybe the reference pass's biased depth, which it
+/// leaves as cleared).
 pub(crate) const ALONE: u32 = 0;
 pub(crate) const WITH_DEPTH: u32 = 1;
+pub(crate) const WITH_BIASED_DEPTH: u32 = 2;
 
 #[derive(Debug)]
 pub(crate) struct PaperPass {
@@ -27,6 +29,12 @@ fn build(
     layout: &wgpu::PipelineLayout,
     key: PipelineKey,
 ) -> wgpu::RenderPipeline {
+    let [colour] = target(key.format, None);
+    let targets = [colour, biased_depth_target(wgpu::ColorWrites::empty())];
+    let targets = match key.variant {
+        WITH_BIASED_DEPTH => &targets[..],
+        _ => &targets[..1],
+    };
     build_pipeline(
         device,
         PipelineParts {
@@ -36,9 +44,9 @@ fn build(
             vertex_entry: "vs_paper",
             buffers: &[],
             primitive: Default::default(),
-            depth_stencil: (key.variant == WITH_DEPTH)
-                .then(|| depth_stencil(Default::default(), false, wgpu::CompareFunction::Always)),
-            fragment: Some(("fs_paper", &target(key.format, None))),
+            depth_stencil: (key.variant != ALONE)
+                .then(|| depth_stencil(false, wgpu::CompareFunction::Always)),
+            fragment: Some(("fs_paper", targets)),
             constants: &output_constants(key.format),
         },
     )
@@ -51,7 +59,7 @@ impl PaperPass {
         })
     }
 
-    /// Draws the sheet over the whole target; `variant` is [`ALONE`] or [`WITH_DEPTH`].
+    /// Draws the sheet over the whole target; `variant` is one of the constants above.
     pub fn draw(
         &mut self,
         device: &wgpu::Device,

@@ -159,28 +159,31 @@ pub(crate) fn build_pipeline(
     })
 }
 
-/// A render pass with an optional colour attachment (`view`, loaded by `load`, stored) and an
-/// optional depth attachment (`view`, loaded and stored as given).
+/// A render pass with colour attachments (`view`, loaded by `load`, stored), in location order,
+/// and an optional depth attachment (`view`, loaded and stored as given).
 pub(crate) fn begin_pass<'e>(
     encoder: &'e mut wgpu::CommandEncoder,
     label: &str,
-    colour: Option<(&wgpu::TextureView, wgpu::LoadOp<wgpu::Color>)>,
+    colour: &[(&wgpu::TextureView, wgpu::LoadOp<wgpu::Color>)],
     depth: Option<(&wgpu::TextureView, wgpu::LoadOp<f32>, wgpu::StoreOp)>,
 ) -> wgpu::RenderPass<'e> {
-    let colour = [colour.map(|(view, load)| wgpu::RenderPassColorAttachment {
-        view,
-        depth_slice: None,
-        resolve_target: None,
-        ops: wgpu::Operations {
-            load,
-            store: wgpu::StoreOp::Store,
-        },
-    })];
-    // No colour means no slot at all (a depth-only pass), not an empty one.
-    let colour_attachments: &[_] = if colour[0].is_some() { &colour } else { &[] };
+    let colour_attachments: Vec<_> = colour
+        .iter()
+        .map(|&(view, load)| {
+            Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load,
+                    store: wgpu::StoreOp::Store,
+                },
+            })
+        })
+        .collect();
     encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: Some(label),
-        color_attachments: colour_attachments,
+        color_attachments: &colour_attachments,
         depth_stencil_attachment: depth.map(|(view, load, store)| {
             wgpu::RenderPassDepthStencilAttachment {
                 view,

@@ -32,11 +32,7 @@ fn build(
             vertex_entry: "vs_plain",
             buffers: &[Some(POSITION_LAYOUT)],
             primitive: triangles(key.cull),
-            depth_stencil: Some(depth_stencil(
-                Default::default(),
-                true,
-                wgpu::CompareFunction::Less,
-            )),
+            depth_stencil: Some(depth_stencil(true, wgpu::CompareFunction::Less)),
             fragment: Some(("fs_plain", &target(key.format, None))),
             constants: &output_constants(key.format),
         },

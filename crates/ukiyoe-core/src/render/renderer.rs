@@ -24,7 +24,7 @@ use super::paper::{self, PaperPass};
 use super::pipelines::{begin_pass, SceneDraw};
 use super::plain::PlainPass;
 use super::readback::{padded_bytes_per_row, Readback};
-use super::reference::{depth_is_reusable, ReferencePass};
+use super::reference::{colour_pass_draws_depth, ReferencePass, FAR};
 use super::strokes::StrokePass;
 use super::targets::{ground, Ground, OutputTargets, PaperSheet};
 use super::uniforms::{draw_order, frame_uniforms, object_uniforms};
@@ -137,7 +137,7 @@ impl Renderer {
             let layouts = Layouts::new(device);
             let bindings = Bindings::new(device, context.queue(), &layouts);
             Ok(Self {
-                reference: ReferencePass::new(&context, &layouts, &options)?,
+                reference: ReferencePass::new(&context, &layouts)?,
                 paper: PaperPass::new(&context, &layouts)?,
                 colour: ColourPass::new(&context, &layouts)?,
                 strokes: StrokePass::new(&context, &layouts)?,
@@ -166,13 +166,6 @@ impl Renderer {
     /// next frame.
     pub fn set_options(&mut self, options: RenderOptions) -> Result<()> {
         validate_for_device(&options, self.context.summary())?;
-        let bias_changed = (options.depth_bias, options.depth_bias_slope)
-            != (self.options.depth_bias, self.options.depth_bias_slope);
-        if bias_changed {
-            let context = Arc::clone(&self.context);
-            self.reference =
-                context.capture(|| ReferencePass::new(&context, &self.layouts, &options))?;
-        }
         // Remembered chains are in the old pixels.
         if (options.width, options.height, options.reference_size())
             != (
@@ -277,20 +270,33 @@ impl Renderer {
         Ok(())
     }
 
-    /// Submits the reference pass and the copy of its id image, without waiting for them.
-    fn submit_reference(&mut self, scene: &Scene, edges: &[ObjectEdges]) -> wgpu::SubmissionIndex {
+    /// Submits `before` (the colour pass, when it drew the biased depth), the reference pass
+    /// and the copy of its id image, without waiting for them.
+    fn submit_reference(
+        &mut self,
+        scene: &Scene,
+        edges: &[ObjectEdges],
+        before: Option<wgpu::CommandBuffer>,
+    ) -> wgpu::SubmissionIndex {
         self.reference.prepare(&self.context, scene, edges);
         let device = self.context.device();
         let mut encoder = device.create_command_encoder(&Default::default());
-        self.reference.encode(
-            device,
-            &mut encoder,
+        // Index order, so that runs of objects sharing a mesh are one instanced draw.
+        let order: Vec<usize> = (0..scene.objects.len())
+            .filter(|&i| scene.objects[i].visible)
+            .collect();
+        let draw = SceneDraw {
             scene,
-            &self.meshes,
-            &self.bindings,
-            &self.options,
-        );
-        self.context.queue().submit([encoder.finish()])
+            order: &order,
+            meshes: &self.meshes,
+            bindings: &self.bindings,
+        };
+        let size = self.options.reference_size();
+        self.reference
+            .encode(device, &mut encoder, &draw, size, before.is_some());
+        self.context
+            .queue()
+            .submit(before.into_iter().chain([encoder.finish()]))
     }
 
     /// Reads back the id image of a finished reference submission.
@@ -303,10 +309,14 @@ impl Renderer {
         Ok(image)
     }
 
-    /// The whole print into `target`: important edges, uploads, the reference pass, then the
-    /// colour pass, recorded while the reference is drawn and submitted before its ids are
-    /// read back, so that the driver draws the colour blocks while the CPU reads the ids and
-    /// analyses them; the strokes last.
+    /// The whole print into `target`: important edges, uploads, the paper and colour blocks
+    /// with the reference pass, the analysis of its ids, the strokes.
+    ///
+    /// Where the colour pass can draw the reference pass's biased depth (reference scale 1,
+    /// the print itself), it goes first and the edges are tested against that: the meshes
+    /// are rasterised once. Otherwise the reference pass draws its own depth first, and the colour
+    /// pass is submitted before the ids are read back, so that the driver draws the colour
+    /// blocks while the CPU analyses them.
     fn draw_print(
         &mut self,
         scene: &Scene,
@@ -318,20 +328,33 @@ impl Renderer {
         let edges = lines::scene_important_edges(scene, camera)?;
         timings.important_edges = ms_since(start);
         self.upload_scene(scene, camera)?;
-        let start = Instant::now();
-        let reference = self.submit_reference(scene, &edges);
-        timings.reference = ms_since(start);
-        let start = Instant::now();
-        let colour = self.encode_colour(scene, target)?;
-        timings.colour = ms_since(start);
-        let start = Instant::now();
-        // Only the reference: the CPU driver would wait for it before drawing the colour
-        // blocks anyway, and the stage timings stay apart.
-        self.context.wait_for(reference)?;
-        timings.reference += ms_since(start);
-        let start = Instant::now();
-        self.context.queue().submit([colour]);
-        timings.colour += ms_since(start);
+        let one_rasterisation =
+            target.debug == DebugView::Print && colour_pass_draws_depth(&self.options);
+        if one_rasterisation {
+            let start = Instant::now();
+            let colour = self.encode_colour(scene, target, true)?;
+            timings.colour = ms_since(start);
+            // The colour blocks are drawn in the reference stage's wait.
+            let start = Instant::now();
+            let reference = self.submit_reference(scene, &edges, Some(colour));
+            self.context.wait_for(reference)?;
+            timings.reference = ms_since(start);
+        } else {
+            let start = Instant::now();
+            let reference = self.submit_reference(scene, &edges, None);
+            timings.reference = ms_since(start);
+            let start = Instant::now();
+            let colour = self.encode_colour(scene, target, false)?;
+            timings.colour = ms_since(start);
+            let start = Instant::now();
+            // Only the reference: the CPU driver would wait for it before drawing the colour
+            // blocks anyway, and the stage timings stay apart.
+            self.context.wait_for(reference)?;
+            timings.reference += ms_since(start);
+            let start = Instant::now();
+            self.context.queue().submit([colour]);
+            timings.colour += ms_since(start);
+        }
         let ids = self.read_reference(timings)?;
         let output = self.output_grid();
         let memory = self.coherent.then_some(&mut self.chains);
@@ -340,12 +363,13 @@ impl Renderer {
         Ok((ids, art))
     }
 
-    /// Records the paper and colour blocks (or the debug view) into `target`. The `colour`
-    /// timing is the recording and submission; the strokes stage waits for the drawing.
+    /// Records the paper and colour blocks (or the debug view) into `target`, and with them
+    /// the reference pass's biased depth when `biased_depth`.
     fn encode_colour(
         &mut self,
         scene: &Scene,
         target: DrawTarget<'_>,
+        biased_depth: bool,
     ) -> Result<wgpu::CommandBuffer> {
         let context = Arc::clone(&self.context);
         let device = context.device();
@@ -355,18 +379,13 @@ impl Renderer {
             debug,
             ..
         } = target;
-        let output_depth = OutputTargets::ensure(&mut self.output, device, &self.options)
+        let depth_view = OutputTargets::ensure(&mut self.output, device, &self.options)
             .depth_view
             .clone();
-        let reference_depth = self
-            .reference
-            .depth_view()
-            .filter(|_| depth_is_reusable(&self.options))
-            .cloned();
-        let (depth_view, depth_load) = match &reference_depth {
-            Some(depth) => (depth, wgpu::LoadOp::Load),
-            None => (&output_depth, wgpu::LoadOp::Clear(1.0)),
-        };
+        let biased_depth_view = biased_depth.then(|| {
+            let size = self.options.reference_size();
+            self.reference.biased_depth_target(device, size).clone()
+        });
 
         let mut encoder = device.create_command_encoder(&Default::default());
         let ground = ground(&self.options, format, view, debug);
@@ -382,8 +401,8 @@ impl Renderer {
         }
         {
             let depth = (debug == DebugView::Print).then_some((
-                depth_view,
-                depth_load,
+                &depth_view,
+                wgpu::LoadOp::Clear(1.0),
                 wgpu::StoreOp::Discard,
             ));
             let load = match ground {
@@ -391,10 +410,17 @@ impl Renderer {
                 Ground::Sheet => wgpu::LoadOp::Load,
                 Ground::Draw => wgpu::LoadOp::Clear(wgpu::Color::BLACK),
             };
-            let mut pass = begin_pass(&mut encoder, "paper and colour", Some((view, load)), depth);
+            let mut colour = vec![(view, load)];
+            colour.extend(
+                biased_depth_view
+                    .as_ref()
+                    .map(|v| (v, wgpu::LoadOp::Clear(FAR))),
+            );
+            let mut pass = begin_pass(&mut encoder, "paper and colour", &colour, depth);
             if ground == Ground::Draw {
-                let variant = match debug {
-                    DebugView::Print => paper::WITH_DEPTH,
+                let variant = match (debug, biased_depth) {
+                    (DebugView::Print, true) => paper::WITH_BIASED_DEPTH,
+                    (DebugView::Print, false) => paper::WITH_DEPTH,
                     _ => paper::ALONE,
                 };
                 self.paper
@@ -408,7 +434,8 @@ impl Renderer {
                         meshes: &self.meshes,
                         bindings: &self.bindings,
                     };
-                    self.colour.draw(device, &mut pass, format, &draw);
+                    self.colour
+                        .draw(device, &mut pass, format, &draw, biased_depth);
                 }
                 DebugView::PolylinesOnly => {}
                 DebugView::ReferenceIds => {
@@ -449,7 +476,7 @@ impl Renderer {
             let mut pass = begin_pass(
                 &mut encoder,
                 "strokes",
-                Some((target.view, wgpu::LoadOp::Load)),
+                &[(target.view, wgpu::LoadOp::Load)],
                 None,
             );
             self.strokes
@@ -508,7 +535,7 @@ impl Renderer {
             let mut timings = Timings::default();
             let edges = lines::scene_important_edges(scene, camera)?;
             self.upload_scene(scene, camera)?;
-            let submission = self.submit_reference(scene, &edges);
+            let submission = self.submit_reference(scene, &edges, None);
             self.context.wait_for(submission)?;
             self.read_reference(&mut timings)
         })
@@ -530,10 +557,10 @@ impl Renderer {
                 let mut pass = begin_pass(
                     &mut encoder,
                     "plain",
-                    Some((
+                    &[(
                         &output.colour_view,
                         wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
-                    )),
+                    )],
                     Some((
                         &output.depth_view,
                         wgpu::LoadOp::Clear(1.0),

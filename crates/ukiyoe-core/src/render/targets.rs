@@ -147,7 +147,7 @@ impl PaperSheet {
             let mut pass = begin_pass(
                 encoder,
                 "paper sheet",
-                Some((&view, wgpu::LoadOp::Clear(wgpu::Color::BLACK))),
+                &[(&view, wgpu::LoadOp::Clear(wgpu::Color::BLACK))],
                 None,
             );
             paper.draw(device, &mut pass, format, paper::ALONE, frame);

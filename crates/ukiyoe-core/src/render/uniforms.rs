@@ -30,7 +30,9 @@ pub(crate) fn frame_uniforms(camera: &Camera, options: &RenderOptions) -> FrameU
         background: rgba(options.background),
         eye: camera.eye.extend(1.0).to_array(),
         paper: options.paper as u32,
-        _pad: [0; 3],
+        depth_bias: options.depth_bias as f32,
+        depth_bias_slope: options.depth_bias_slope,
+        _pad: 0,
     }
 }
 

@@ -36,11 +36,12 @@ fn the_same_frame_twice_is_byte_identical() {
     assert!(t.total >= t.reference + t.colour + t.strokes);
 }
 
-/// At reference scale 1 the colour pass starts from the reference depth (a free depth
-/// pre-pass); without lines, which are all the reference image changes, no pixel may differ
-/// from a frame that starts from a cleared depth buffer, whatever the depth bias.
+/// At reference scale 1 the colour pass draws the reference pass's biased depth beside its
+/// own, so the meshes are rasterised once: the id image is the one the reference pass gets
+/// drawing that depth itself, and, without lines, no pixel differs from a frame at another
+/// reference scale whatever the depth bias (the faces keep their exact depth).
 #[test]
-fn reusing_the_reference_depth_changes_no_pixel() {
+fn one_rasterisation_gives_the_same_ids_and_pixels() {
     let Some(context) = context() else { return };
     let mut scene = boxes();
     scene.objects.push(Object::new(
@@ -48,28 +49,37 @@ fn reusing_the_reference_depth_changes_no_pixel() {
     ));
     scene.objects[3].transform =
         Mat4::from_translation(Vec3::new(0.3, 0.2, 0.4)) * Mat4::from_scale(Vec3::splat(0.5));
-    for o in &mut scene.objects {
-        o.lines.enabled = false;
-    }
     let camera = fit(&scene, 35.0, 25.0);
-    let render = |reference_scale: f32, depth_bias: i32, depth_bias_slope: f32| {
+    let renderer = |reference_scale: f32, depth_bias: i32, depth_bias_slope: f32| {
         let options = RenderOptions {
             reference_scale,
             depth_bias,
             depth_bias_slope,
             ..options(W, H)
         };
-        let mut r = Renderer::with_context(Arc::clone(&context), options).unwrap();
+        Renderer::with_context(Arc::clone(&context), options).unwrap()
+    };
+    let mut one_pass = renderer(1.0, 8, 1.5);
+    let frame = one_pass.render_frame(&scene, &camera, true).unwrap();
+    let ids = frame.ids.expect("asked for");
+    let lit = ids.ids.iter().filter(|&&id| id != 0).count();
+    assert!(lit > 200, "{lit} edge pixels");
+    let own_depth = renderer(1.0, 8, 1.5)
+        .reference_image(&scene, &camera)
+        .unwrap();
+    assert!(ids == own_depth, "ids differ");
+
+    for o in &mut scene.objects {
+        o.lines.enabled = false;
+    }
+    let image = |reference_scale, depth_bias, depth_bias_slope| {
+        let mut r = renderer(reference_scale, depth_bias, depth_bias_slope);
         r.render_frame(&scene, &camera, false).unwrap().image
     };
-    let fresh = render(0.5, 8, 1.5);
-    assert!(render(1.0, 8, 1.5) == fresh, "reused depth, default bias");
-    // Without any bias the reference depth equals the colour pass's own.
-    assert!(render(1.0, 0, 0.0) == fresh, "reused depth, no bias");
-    assert!(
-        render(1.0, -8, 0.0) == fresh,
-        "a negative bias is not reused"
-    );
+    let two_passes = image(0.5, 8, 1.5);
+    assert!(image(1.0, 8, 1.5) == two_passes, "default bias");
+    assert!(image(1.0, 0, 0.0) == two_passes, "no bias");
+    assert!(image(1.0, -8, 0.0) == two_passes, "negative bias");
 }
 
 #[test]
