@@ -4,6 +4,7 @@
 //! prefer their previous neighbours, so they hold still from frame to frame.
 
 use std::collections::hash_map::{Entry, HashMap};
+use std::hash::{BuildHasherDefault, Hasher};
 
 use glam::{Vec2, Vec3};
 
@@ -722,16 +723,55 @@ enum End {
 
 /// The open polyline ends of a frame by (object, vertex), each vertex's in the order they
 /// were added (a search from an end takes the first it meets).
-#[derive(Default)]
 struct OpenEnds {
     /// (polyline, end, the next entry at the same vertex or [`OpenEnds::LAST`]).
     entries: Vec<(usize, End, u32)>,
     /// Per vertex: its first and last entries.
-    at_vertex: HashMap<(usize, u32), (u32, u32)>,
+    at_vertex: HashMap<(usize, u32), (u32, u32), BuildHasherDefault<VertexHasher>>,
+}
+
+/// A multiplicative hash of (object, vertex) keys, as rustc's own `FxHasher`: the linker looks
+/// up thousands of them a frame, where SipHash's resistance to chosen keys buys nothing and
+/// cost a fifth of what the chain memory adds to the analysis.
+#[derive(Default)]
+struct VertexHasher(u64);
+
+impl VertexHasher {
+    fn add(&mut self, word: u64) {
+        self.0 = (self.0.rotate_left(5) ^ word).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
+
+impl Hasher for VertexHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.add(u64::from(b));
+        }
+    }
+
+    fn write_u32(&mut self, n: u32) {
+        self.add(u64::from(n));
+    }
+
+    fn write_usize(&mut self, n: usize) {
+        self.add(n as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
 }
 
 impl OpenEnds {
     const LAST: u32 = u32::MAX;
+
+    /// Room for `ends` ends without growing.
+    fn with_capacity(ends: usize) -> Self {
+        Self {
+            entries: Vec::with_capacity(ends),
+            at_vertex: HashMap::with_capacity_and_hasher(ends, Default::default()),
+        }
+    }
 
     fn push(&mut self, vertex: (usize, u32), polyline: usize, end: End) {
         let k = self.entries.len() as u32;
@@ -800,7 +840,7 @@ impl Linker<'_> {
     fn join_ends(&mut self) {
         let mut alive = vec![true; self.out.len()];
         let mut balance: Vec<i64> = (0..self.out.len()).map(|i| self.balance(i)).collect();
-        let mut ends = OpenEnds::default();
+        let mut ends = OpenEnds::with_capacity(2 * self.out.len());
         for i in 0..self.out.len() {
             for end in [End::Head, End::Tail] {
                 if self.open[i][end as usize] {
