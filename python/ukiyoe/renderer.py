@@ -60,9 +60,10 @@ class Renderer:
 
     ``reference_scale`` ([0.25, 2]) sizes the reference (edge id) image relative to the
     output: smaller is faster, larger finds lines more precisely. ``paper`` draws washi paper
-    under everything; elsewhere the ``background`` colour shows. ``depth_bias`` and
-    ``depth_bias_slope`` push meshes back in the reference pass so their own edges are not
-    hidden by them.
+    under everything; elsewhere the ``background`` colour shows. ``depth_bias`` (steps of
+    the depth format) and ``depth_bias_slope`` (times a face's depth change per pixel) push
+    meshes back in the depth the edges are tested against, so their own edges are not hidden
+    by them; the colour blocks keep exact depth.
 
     ``coherent`` (on by default) makes each frame continue the strokes of the one before:
     chains are seeded where they were and prefer their previous neighbours, keep their
