@@ -24,9 +24,12 @@ def _same(a: ue.Frame, b: ue.Frame) -> bool:
     return a.image.tobytes() == b.image.tobytes() and a.strokes == b.strokes
 
 
-def test_the_same_frame_twice_is_identical(gpu: ue.AdapterInfo) -> None:
+# Off 1, traced ends can overshoot their vertex by a fraction of a reference pixel, which an
+# end held still must keep.
+@pytest.mark.parametrize("reference_scale", [1.0, 0.75, 1.5])
+def test_the_same_frame_twice_is_identical(gpu: ue.AdapterInfo, reference_scale: float) -> None:
     scene = _teapot()
-    renderer = ue.Renderer(640, 360)
+    renderer = ue.Renderer(640, 360, reference_scale=reference_scale)
     camera = ue.Camera.fit(scene, 30, 20, renderer.aspect)
     first, second, third = (renderer.render_frame(scene, camera) for _ in range(3))
     assert _same(first, second) and _same(second, third)

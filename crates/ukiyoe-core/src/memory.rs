@@ -514,8 +514,11 @@ fn hold_end(p: &mut Polyline, side: End, ab: [Vec2; 2], held: f32) {
         (inner_at + 1.0, length)
     };
     if low <= high && wanted.is_finite() {
-        // Along the edge only, so an end that did not move stays exactly where it was traced.
-        let shift = wanted.clamp(low, high) - now;
+        // Along the edge only, and never past the traced end where that lies beyond the
+        // bounds (a traced end can overshoot its vertex by a fraction of a reference pixel),
+        // so an end that did not move stays exactly where it was traced: the same view
+        // twice gives the same strokes at any reference scale.
+        let shift = wanted.clamp(low.min(now), high.max(now)) - now;
         p.points[end] += (ab[1] - ab[0]) * (shift / length);
     }
 }
