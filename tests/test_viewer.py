@@ -526,7 +526,10 @@ def test_keys_and_mouse_drive_the_window(gpu: ue.AdapterInfo, xvfb: str, tmp_pat
         x.key("r")
         x.key("s")
         reset = _wait_for_new_file(shot, shot.stat().st_mtime_ns)
-        assert np.array_equal(reset, first), "R did not return to the first view"
+        # Which frame after R a screenshot catches depends on timing, and with these line
+        # settings a coherent renderer's second frame of a still view can join two strokes
+        # its first left apart (mean difference 0.03): far less than any camera change above.
+        assert _diff_stats(reset, first)["mean_abs"] < 0.25, "R did not return to the first view"
         # E gives the selected object's folds the iron-red ink: they redden where they change.
         x.key("e")
         x.key("s")
