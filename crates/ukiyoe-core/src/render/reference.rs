@@ -199,7 +199,7 @@ impl ReferencePass {
     }
 
     /// The biased depth target at `size`, for the colour pass to draw (made if need be).
-    pub fn biased_depth_target(
+    pub fn biased_depth_view(
         &mut self,
         device: &wgpu::Device,
         size: (u32, u32),

@@ -384,7 +384,7 @@ impl Renderer {
             .clone();
         let biased_depth_view = biased_depth.then(|| {
             let size = self.options.reference_size();
-            self.reference.biased_depth_target(device, size).clone()
+            self.reference.biased_depth_view(device, size).clone()
         });
 
         let mut encoder = device.create_command_encoder(&Default::default());
