@@ -119,6 +119,28 @@ def cube_scene(**object_options: object) -> ue.Scene:
     return scene
 
 
+def torus_and_box_scene() -> ue.Scene:
+    """A procedural scene: a torus (silhouettes) beside a box (creases and corners)."""
+    major, minor, n, m = 1.0, 0.35, 40, 16
+    u, v = np.meshgrid(np.arange(n) * 2 * np.pi / n, np.arange(m) * 2 * np.pi / m, indexing="ij")
+    ring = major + minor * np.cos(v)
+    positions = np.stack([ring * np.cos(u), minor * np.sin(v), ring * np.sin(u)], -1)
+    i, j = np.meshgrid(np.arange(n), np.arange(m), indexing="ij")
+    a, b = i * m + j, ((i + 1) % n) * m + j
+    c, d = ((i + 1) % n) * m + (j + 1) % m, i * m + (j + 1) % m
+    faces = np.concatenate([np.stack([a, b, c], -1), np.stack([a, c, d], -1)]).reshape(-1, 3)
+    scene = ue.Scene()
+    scene.add_mesh((positions.reshape(-1, 3), faces), colour="#2b4c7e")
+    corners = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], float)
+    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    box_faces = [t for q in quads for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))]
+    place = np.eye(4)
+    place[:3, 3] = (1.6, -0.4, -0.4)
+    scene.add_mesh((corners * 0.8, np.array(box_faces)), colour="#b5452b", transform=place)
+    scene.add_default_light()
+    return scene
+
+
 def cube_camera() -> ue.Camera:
     """A view of the unit cube showing three faces."""
     return ue.Camera.look_at((2.2, 1.8, 3.0), (0.0, 0.0, 0.0), fov_y_deg=40.0)

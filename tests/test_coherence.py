@@ -3,10 +3,12 @@ coordinate, outlines through sub-pixel edges, and the coherence measures."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import ukiyoe as ue
-from conftest import SMALL, cube_arrays, cube_scene, get_model
+from conftest import SMALL, cube_arrays, cube_scene, get_model, torus_and_box_scene
 from ukiyoe.coherence import icosphere, measure, motion_cameras
 
 
@@ -35,6 +37,18 @@ def test_the_same_frame_twice_is_identical(gpu: ue.AdapterInfo, reference_scale:
     assert _same(first, second) and _same(second, third)
     ids = [s.id for s in first.strokes]
     assert ids == sorted(set(ids)) and ids[0] >= 1
+
+
+# An edge traced in two pieces, the outer one linked on at its vertex: the inner piece must not
+# be stretched onto that vertex in the next frame (it once joined two strokes there).
+def test_a_still_view_with_an_edge_in_two_pieces_is_identical(gpu: ue.AdapterInfo) -> None:
+    scene = torus_and_box_scene()
+    for o in scene.objects:
+        o.lines = dataclasses.replace(o.lines, max_misses=1, search_width_px=3)
+    renderer = ue.Renderer(480, 270, reference_scale=0.75)
+    camera = ue.Camera.fit(scene, 30, 20, renderer.aspect)
+    first, second, third = (renderer.render_frame(scene, camera) for _ in range(3))
+    assert _same(first, second) and _same(second, third)
 
 
 def test_a_sequence_from_reset_is_the_same_sequence(gpu: ue.AdapterInfo) -> None:

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 import pytest
 import ukiyoe as ue
-from conftest import REQUIRE_GPU, get_model
+from conftest import REQUIRE_GPU, get_model, torus_and_box_scene
 from ukiyoe.viewer import ViewerReport, show
 
 SIZE = (480, 270)
@@ -34,31 +34,9 @@ FRAMES = 6
 TOLERANCE = {"mean_abs": 0.5, "p99_abs": 4.0}
 
 
-def _torus_and_box() -> ue.Scene:
-    """A procedural scene: a torus (silhouettes) beside a box (creases and corners)."""
-    major, minor, n, m = 1.0, 0.35, 40, 16
-    u, v = np.meshgrid(np.arange(n) * 2 * np.pi / n, np.arange(m) * 2 * np.pi / m, indexing="ij")
-    ring = major + minor * np.cos(v)
-    positions = np.stack([ring * np.cos(u), minor * np.sin(v), ring * np.sin(u)], -1)
-    i, j = np.meshgrid(np.arange(n), np.arange(m), indexing="ij")
-    a, b = i * m + j, ((i + 1) % n) * m + j
-    c, d = ((i + 1) % n) * m + (j + 1) % m, i * m + (j + 1) % m
-    faces = np.concatenate([np.stack([a, b, c], -1), np.stack([a, c, d], -1)]).reshape(-1, 3)
-    scene = ue.Scene()
-    scene.add_mesh((positions.reshape(-1, 3), faces), colour="#2b4c7e")
-    corners = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], float)
-    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
-    box_faces = [t for q in quads for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))]
-    place = np.eye(4)
-    place[:3, 3] = (1.6, -0.4, -0.4)
-    scene.add_mesh((corners * 0.8, np.array(box_faces)), colour="#b5452b", transform=place)
-    scene.add_default_light()
-    return scene
-
-
 def _scene(model: str) -> ue.Scene:
     if model == "procedural":
-        return _torus_and_box()
+        return torus_and_box_scene()
     scene = ue.Scene()
     scene.add_mesh(get_model(model))
     ue.Preset.EDO.apply(scene)
@@ -278,7 +256,7 @@ def test_cli_without_display_exits_non_zero_with_the_reason(tmp_path: Path) -> N
     ],
 )
 def test_bad_arguments_are_value_errors(kwargs: dict[str, Any], message: str) -> None:
-    scene = _torus_and_box()
+    scene = torus_and_box_scene()
     with pytest.raises(ValueError, match=message):
         show(scene, **kwargs)
 
@@ -287,7 +265,7 @@ def test_bad_scene_or_camera_is_a_value_error() -> None:
     with pytest.raises(ValueError, match="scene must be a ukiyoe.Scene"):
         show("teapot.obj")  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="camera must be a ukiyoe.Camera"):
-        show(_torus_and_box(), camera=(0, 0, 5))  # type: ignore[arg-type]
+        show(torus_and_box_scene(), camera=(0, 0, 5))  # type: ignore[arg-type]
 
 
 def test_report_text_lists_every_stage() -> None:
@@ -526,10 +504,9 @@ def test_keys_and_mouse_drive_the_window(gpu: ue.AdapterInfo, xvfb: str, tmp_pat
         x.key("r")
         x.key("s")
         reset = _wait_for_new_file(shot, shot.stat().st_mtime_ns)
-        # Which frame after R a screenshot catches depends on timing, and with these line
-        # settings a coherent renderer's second frame of a still view can join two strokes
-        # its first left apart (mean difference 0.03): far less than any camera change above.
-        assert _diff_stats(reset, first)["mean_abs"] < 0.25, "R did not return to the first view"
+        # Which frame after R a screenshot catches depends on timing: a still view gives the
+        # same frame every time.
+        assert np.array_equal(reset, first), "R did not return to the first view"
         # E gives the selected object's folds the iron-red ink: they redden where they change.
         x.key("e")
         x.key("s")

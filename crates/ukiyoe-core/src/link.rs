@@ -473,8 +473,8 @@ impl<'a> Linker<'a> {
         self.set_used(id);
         let [v0, v1] = self.objects[object].graph.edges()[local as usize].v;
         let direction = self.direction(object, traced.edge.p[1] - traced.edge.p[0]);
-        for seg in traced.segments {
-            let seg = &self.settle(object, local, &traced, seg);
+        for k in 0..traced.segments.len() {
+            let seg = &self.settle(object, local, &traced, k);
             let mut chain = Chain::of(Piece::of(id, seg, 0));
             match seg.touches {
                 [true, true] => {
@@ -545,8 +545,12 @@ impl<'a> Linker<'a> {
             let count = traced.segments.len();
             for k in 0..count {
                 // Segments in travel order, from the near end outwards.
-                let seg = &traced.segments[if n == 0 { k } else { count - 1 - k }];
-                let seg = &self.settle(object, local, &traced, seg);
+                let seg = &self.settle(
+                    object,
+                    local,
+                    &traced,
+                    if n == 0 { k } else { count - 1 - k },
+                );
                 let piece = Piece::of(id, seg, n);
                 if seg.touches[n] {
                     chain.pieces.push(piece);
@@ -574,19 +578,24 @@ impl<'a> Linker<'a> {
         }
     }
 
-    /// `seg` of local edge `edge`, connected to each end where the edge's previous chain went
-    /// on from that end and the segment stops short of it by at most `max_skip_px` (then it
-    /// runs to the exact end). A stroke that was joined there holds together while the
-    /// traced pixels near the vertex come and go; the paper's rule decides everywhere else.
-    fn settle(&self, object: usize, edge: u32, traced: &TracedEdge<'_>, seg: &Segment) -> Segment {
+    /// Segment `k` of local edge `edge`, connected to each end where the edge's previous chain
+    /// went on from that end and the segment, the outermost one there, stops short of it by
+    /// at most `max_skip_px` (then it runs to the exact end). A stroke that was joined there
+    /// holds together while the traced pixels near the vertex come and go; the paper's rule
+    /// decides everywhere else. (An inner segment is left alone: the gap between two segments
+    /// of one edge is no gap at its end, and the chain that went on there is the outer one's.)
+    fn settle(&self, object: usize, edge: u32, traced: &TracedEdge<'_>, k: usize) -> Segment {
+        let seg = &traced.segments[k];
         let o = self.objects[object];
         let Some(previous) = o.previous else {
             return *seg;
         };
         let ends = o.graph.edges()[edge as usize].v;
+        let outermost = [k == 0, k + 1 == traced.segments.len()];
         let mut settled = *seg;
         for i in 0..2 {
-            if !seg.touches[i]
+            if outermost[i]
+                && !seg.touches[i]
                 && traced.edge.exact[i]
                 && seg.p[i].distance(traced.edge.p[i]) <= o.params.max_skip_px
                 && previous.neighbour_at(edge, ends, ends[i]).is_some()
