@@ -225,6 +225,11 @@ pub fn link(
     linker.out
 }
 
+/// How much further than `max_angle_rad` a link of the previous frame may turn and still be
+/// made again: views that turn slowly move projected angles a little each frame, and a link
+/// near the limit would otherwise break and mend from frame to frame.
+const REPLAY_ANGLE_MARGIN_RAD: f32 = 10.0 * std::f32::consts::PI / 180.0;
+
 /// Consecutive points closer than this (pixels) are one point.
 const SAME_POINT_PX: f32 = 1e-4;
 /// Directions shorter than this (pixels) have no angle to check.
@@ -609,8 +614,9 @@ impl<'a> Linker<'a> {
 
     /// The link the previous frame made from local `edge` at its end `vertex`, if it is still
     /// allowed: its next edge is linkable, its end the chain met is within `max_skip_px` of
-    /// the chain's end when the link stepped over edges, and the two edges' own directions turn by less than the
-    /// maximum angle (edges shorter than a pixel have no direction). Both edges' own
+    /// the chain's end when the link stepped over edges, and the two edges' own directions
+    /// turn by less than the maximum angle plus [`REPLAY_ANGLE_MARGIN_RAD`] (edges shorter
+    /// than a pixel have no direction). Both edges' own
     /// directions, not the direction carried along the chain, so a chain replays alike in
     /// either direction and a still scene gives back the chains it gave.
     fn replayed(&self, object: usize, edge: u32, vertex: u32, chain: &Chain) -> Option<(u32, u32)> {
@@ -631,7 +637,8 @@ impl<'a> Linker<'a> {
         let at = usize::from(edges[edge as usize].v[1] == vertex);
         let arriving = self.direction(object, this.p[at] - this.p[1 - at]);
         let leaving = self.direction(object, t.edge.p[1 - n] - t.edge.p[n]);
-        turn_below(arriving, leaving, o.params.max_angle_rad.cos()).then_some((next, v[n]))
+        let limit = (o.params.max_angle_rad + REPLAY_ANGLE_MARGIN_RAD).min(std::f32::consts::PI);
+        turn_below(arriving, leaving, limit.cos()).then_some((next, v[n]))
     }
 
     /// Whether local edge `x` belongs to a chain of the previous frame (which takes it back
@@ -1019,9 +1026,14 @@ fn turn_below(a: Vec2, b: Vec2, cos_max: f32) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::sync::Arc;
+
     use crate::camera::ProjectedEdge;
+    use crate::lines::ObjectEdges;
+    use crate::memory::{ChainMemory, ObjectChains};
     use crate::mesh::Mesh;
     use crate::scan::{scan, IdImage};
+    use crate::scene::{Object, Scene};
     use crate::trace::testing::paint_line;
     use crate::trace::TraceParams;
 
@@ -1042,8 +1054,9 @@ mod tests {
 
     /// Objects lying in the image plane: vertex (x, y) projects to pixel (x, y).
     struct Scenario {
-        objects: Vec<(Mesh, ImportantEdges)>,
+        objects: Vec<(Arc<Mesh>, ImportantEdges)>,
         ids: Vec<u32>,
+        trace: TraceParams,
     }
 
     impl Scenario {
@@ -1051,6 +1064,7 @@ mod tests {
             Self {
                 objects: Vec::new(),
                 ids: vec![0; (W * H) as usize],
+                trace: TRACE,
             }
         }
 
@@ -1067,7 +1081,7 @@ mod tests {
                 .collect();
             let kinds = flags.iter().copied().filter(|&f| f != 0).collect();
             self.objects
-                .push((mesh, ImportantEdges { ids, kinds, flags }));
+                .push((Arc::new(mesh), ImportantEdges { ids, kinds, flags }));
         }
 
         fn offset(&self, object: usize) -> u32 {
@@ -1108,6 +1122,51 @@ mod tests {
         /// Scans, traces every visible edge and links, checking on the way that every traced
         /// segment lands in exactly one polyline and no polyline mixes objects.
         fn link(&self, params: LinkParams) -> Vec<Polyline> {
+            self.link_with(params, &[])
+        }
+
+        /// [`Scenario::link`] with `before` (polylines of this scenario in an earlier frame)
+        /// remembered as the previous frame's chains.
+        fn link_after(&self, params: LinkParams, before: &[Polyline]) -> Vec<Polyline> {
+            let scene = Scene {
+                objects: self
+                    .objects
+                    .iter()
+                    .map(|(mesh, _)| Object::new(mesh.clone()))
+                    .collect(),
+                lights: vec![],
+            };
+            let edges: Vec<ObjectEdges> = (0..self.objects.len())
+                .map(|i| ObjectEdges {
+                    object: i as u32,
+                    id_offset: self.offset(i),
+                    important: self.objects[i].1.clone(),
+                })
+                .collect();
+            let flat = |o: usize, v: u32| {
+                Some(
+                    scene
+                        .objects
+                        .get(o)?
+                        .mesh
+                        .positions()
+                        .get(v as usize)?
+                        .truncate(),
+                )
+            };
+            let mut memory = ChainMemory::default();
+            memory.carry(&scene, &edges, &flat, &mut before.to_vec());
+            let previous: Vec<_> = (0..self.objects.len())
+                .map(|i| memory.previous(i, &scene.objects[i]))
+                .collect();
+            self.link_with(params, &previous)
+        }
+
+        fn link_with(
+            &self,
+            params: LinkParams,
+            previous: &[Option<&ObjectChains>],
+        ) -> Vec<Polyline> {
             let image = IdImage::new(W, H, self.ids.clone()).unwrap();
             let total: u32 = self.offset(self.objects.len());
             let visible = scan(&image, total);
@@ -1118,7 +1177,7 @@ mod tests {
                     .find(|&o| self.offset(o) < id)
                     .unwrap();
                 let e = id - self.offset(object) - 1;
-                traced.trace(&image, id, &self.projected(object, e), TRACE);
+                traced.trace(&image, id, &self.projected(object, e), self.trace);
             }
             let objects: Vec<LinkObject> = self
                 .objects
@@ -1131,7 +1190,7 @@ mod tests {
                     id_offset: self.offset(i),
                     params,
                     vertices: None,
-                    previous: None,
+                    previous: previous.get(i).copied().flatten(),
                 })
                 .collect();
             let polylines = link(&objects, &traced, &visible);
@@ -1253,6 +1312,34 @@ mod tests {
     }
 
     #[test]
+    fn only_the_outer_piece_of_an_edge_is_held_at_its_vertex() {
+        // Edge 1–2 traced in two pieces, the inner one ending 5 px (within the skip) short of
+        // vertex 2, where the outer piece links on: remembered, the same view links the same
+        // way, rather than stretching the inner piece onto vertex 2 and joining the two lines.
+        let mut s = painted_chain();
+        s.trace = TraceParams {
+            search_width_px: 3,
+            max_misses: 1,
+        };
+        let params = LinkParams {
+            max_skip_px: max_skip_px(3, 1),
+            ..params(1, 30.0)
+        };
+        s.erase(18..20, 4);
+        let first = s.link(params);
+        let (e0, e1, e2) = (s.global(0, 0, 1), s.global(0, 1, 2), s.global(0, 2, 3));
+        assert_eq!(
+            paths(&first),
+            vec![
+                (0, vec![A[0], A[1], pt(17.5, 4.5)], vec![e0, e1]),
+                (0, vec![pt(20.5, 4.5), A[2], A[3]], vec![e1, e2]),
+            ]
+        );
+        assert!(A[2].distance(pt(17.5, 4.5)) <= params.max_skip_px);
+        assert_eq!(paths(&s.link_after(params, &first)), paths(&first));
+    }
+
+    #[test]
     fn figure_5d_one_segment_links_and_one_stands_alone() {
         let mut s = painted_chain();
         s.erase(15..18, 4);
@@ -1296,6 +1383,21 @@ mod tests {
             wide[0].points,
             vec![pt(2.5, 4.5), pt(12.5, 4.5), pt(12.5, 14.5)]
         );
+    }
+
+    #[test]
+    fn a_link_of_the_previous_frame_holds_a_little_past_the_angle_limit() {
+        let s = corner(false);
+        let before = s.link(params(1, 100.0));
+        assert_eq!(before.len(), 1, "{before:?}");
+        // The right angle is 5 degrees past an 85 degree limit: alone it splits, remembered it
+        // holds; 15 degrees past, it splits either way.
+        assert_eq!(s.link(params(1, 85.0)).len(), 2);
+        assert_eq!(
+            paths(&s.link_after(params(1, 85.0), &before)),
+            paths(&before)
+        );
+        assert_eq!(s.link_after(params(1, 75.0), &before).len(), 2);
     }
 
     #[test]
