@@ -1030,6 +1030,7 @@ mod tests {
 
     use crate::camera::ProjectedEdge;
     use crate::lines::ObjectEdges;
+    use crate::memory::tests::flat;
     use crate::memory::{ChainMemory, ObjectChains};
     use crate::mesh::Mesh;
     use crate::scan::{scan, IdImage};
@@ -1143,19 +1144,8 @@ mod tests {
                     important: self.objects[i].1.clone(),
                 })
                 .collect();
-            let flat = |o: usize, v: u32| {
-                Some(
-                    scene
-                        .objects
-                        .get(o)?
-                        .mesh
-                        .positions()
-                        .get(v as usize)?
-                        .truncate(),
-                )
-            };
             let mut memory = ChainMemory::default();
-            memory.carry(&scene, &edges, &flat, &mut before.to_vec());
+            memory.carry(&scene, &edges, &flat(&scene), &mut before.to_vec());
             let previous: Vec<_> = (0..self.objects.len())
                 .map(|i| memory.previous(i, &scene.objects[i]))
                 .collect();

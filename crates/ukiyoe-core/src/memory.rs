@@ -750,7 +750,7 @@ fn carried_origin(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use std::sync::Arc;
 
     use super::*;
@@ -779,7 +779,7 @@ mod tests {
     }
 
     /// Vertices projected by dropping z: mesh units are pixels.
-    fn flat(scene: &Scene) -> impl Fn(usize, u32) -> Option<Vec2> + '_ {
+    pub(crate) fn flat(scene: &Scene) -> impl Fn(usize, u32) -> Option<Vec2> + '_ {
         |o, v| {
             Some(
                 scene
