@@ -3,12 +3,13 @@
 //! memory of the previous frame (see [`crate::memory`]) chains are seeded where they were and
 //! prefer their previous neighbours, so they hold still from frame to frame.
 
+use std::borrow::Cow;
 use std::collections::hash_map::{Entry, HashMap};
 use std::hash::{BuildHasherDefault, Hasher};
 
 use glam::{Vec2, Vec3};
 
-use crate::camera::Projector;
+use crate::camera::{ProjectedEdge, Projector};
 use crate::edges::EdgeGraph;
 use crate::important::ImportantEdges;
 use crate::memory::ObjectChains;
@@ -478,8 +479,9 @@ impl<'a> Linker<'a> {
         self.set_used(id);
         let [v0, v1] = self.objects[object].graph.edges()[local as usize].v;
         let direction = self.direction(object, traced.edge.p[1] - traced.edge.p[0]);
-        for k in 0..traced.segments.len() {
-            let seg = &self.settle(object, local, &traced, k);
+        let pieces = self.pieces(object, local, &traced);
+        for k in 0..pieces.len() {
+            let seg = &self.settle(object, local, &traced.edge, &pieces, k);
             let mut chain = Chain::of(Piece::of(id, seg, 0));
             match seg.touches {
                 [true, true] => {
@@ -547,15 +549,12 @@ impl<'a> Linker<'a> {
             let along = traced.edge.p[f] - traced.edge.p[n];
             let heading = self.direction(object, along);
             let mut goes_on = false;
-            let count = traced.segments.len();
+            let pieces = self.pieces(object, local, &traced);
+            let count = pieces.len();
             for k in 0..count {
                 // Segments in travel order, from the near end outwards.
-                let seg = &self.settle(
-                    object,
-                    local,
-                    &traced,
-                    if n == 0 { k } else { count - 1 - k },
-                );
+                let k = if n == 0 { k } else { count - 1 - k };
+                let seg = &self.settle(object, local, &traced.edge, &pieces, k);
                 let piece = Piece::of(id, seg, n);
                 if seg.touches[n] {
                     chain.pieces.push(piece);
@@ -583,30 +582,67 @@ impl<'a> Linker<'a> {
         }
     }
 
-    /// Segment `k` of local edge `edge`, connected to each end where the edge's previous chain
+    /// The traced segments of local `edge` to link: with chain memory, consecutive ones at most
+    /// `max_skip_px` apart are one where the previous frame traced the edge in one piece. A
+    /// gap that opens inside a stroke's edge (a few line pixels lost to the depth test, or an
+    /// occluder's first sliver) holds closed until it is wider than a link may skip, as a gap
+    /// at its vertex does (see `settle`); once open it stays open until the trace closes it.
+    fn pieces(&self, object: usize, edge: u32, traced: &TracedEdge<'a>) -> Cow<'a, [Segment]> {
+        let segments = traced.segments;
+        let o = self.objects[object];
+        let max_gap = o.params.max_skip_px;
+        let gap = |a: &Segment, b: &Segment| a.p[1].distance(b.p[0]);
+        let holds = |w: &[Segment]| gap(&w[0], &w[1]) <= max_gap;
+        if segments.len() < 2
+            || !o.previous.is_some_and(|p| p.in_one_piece(edge))
+            || !segments.windows(2).any(holds)
+        {
+            return Cow::Borrowed(segments);
+        }
+        let mut joined: Vec<Segment> = Vec::with_capacity(segments.len());
+        for s in segments {
+            match joined.last_mut() {
+                Some(last) if gap(last, s) <= max_gap => {
+                    last.p[1] = s.p[1];
+                    last.touches[1] = s.touches[1];
+                }
+                _ => joined.push(*s),
+            }
+        }
+        Cow::Owned(joined)
+    }
+
+    /// Piece `k` of local edge `edge` (projected as `edge_px`), connected to each end where the edge's previous chain
     /// went on from that end and the segment, the outermost one there, stops short of it by
     /// at most `max_skip_px` (then it runs to the exact end). A stroke that was joined there
     /// holds together while the traced pixels near the vertex come and go; the paper's rule
     /// decides everywhere else. (An inner segment is left alone: the gap between two segments
     /// of one edge is no gap at its end, and the chain that went on there is the outer one's.)
-    fn settle(&self, object: usize, edge: u32, traced: &TracedEdge<'_>, k: usize) -> Segment {
-        let seg = &traced.segments[k];
+    fn settle(
+        &self,
+        object: usize,
+        edge: u32,
+        edge_px: &ProjectedEdge,
+        pieces: &[Segment],
+        k: usize,
+    ) -> Segment {
+        let seg = &pieces[k];
         let o = self.objects[object];
         let Some(previous) = o.previous else {
             return *seg;
         };
         let ends = o.graph.edges()[edge as usize].v;
-        let outermost = [k == 0, k + 1 == traced.segments.len()];
+        let outermost = [k == 0, k + 1 == pieces.len()];
         let mut settled = *seg;
         for i in 0..2 {
             if outermost[i]
                 && !seg.touches[i]
-                && traced.edge.exact[i]
-                && seg.p[i].distance(traced.edge.p[i]) <= o.params.max_skip_px
+                && edge_px.exact[i]
+                && seg.p[i].distance(edge_px.p[i]) <= o.params.max_skip_px
                 && previous.neighbour_at(edge, ends, ends[i]).is_some()
             {
                 settled.touches[i] = true;
-                settled.p[i] = traced.edge.p[i];
+                settled.p[i] = edge_px.p[i];
             }
         }
         settled
@@ -1121,7 +1157,8 @@ mod tests {
         }
 
         /// Scans, traces every visible edge and links, checking on the way that every traced
-        /// segment lands in exactly one polyline and no polyline mixes objects.
+        /// segment lands in exactly one polyline (or, with remembered chains, with the other
+        /// pieces of its edge) and no polyline mixes objects.
         fn link(&self, params: LinkParams) -> Vec<Polyline> {
             self.link_with(params, &[])
         }
@@ -1190,7 +1227,13 @@ mod tests {
                     .flat_map(|p| &p.edges)
                     .filter(|&&e| e == t.id)
                     .count();
-                assert_eq!(uses, t.segments.len(), "edge {} in {polylines:?}", t.id);
+                // Remembered chains may hold an edge's pieces together as one.
+                let pieces = if previous.is_empty() {
+                    t.segments.len()..=t.segments.len()
+                } else {
+                    t.segments.len().min(1)..=t.segments.len()
+                };
+                assert!(pieces.contains(&uses), "edge {} in {polylines:?}", t.id);
             }
             for p in &polylines {
                 let o = p.object as usize;
@@ -1327,6 +1370,28 @@ mod tests {
         );
         assert!(A[2].distance(pt(17.5, 4.5)) <= params.max_skip_px);
         assert_eq!(paths(&s.link_after(params, &first)), paths(&first));
+    }
+
+    #[test]
+    fn a_gap_opening_inside_an_edge_drawn_whole_holds_closed_until_wider_than_a_skip() {
+        let whole = painted_chain().link(params(1, 30.0));
+        assert_eq!(whole.len(), 1, "{whole:?}");
+        // Three pixels lost in the middle of edge 1–2: pieces 4 px apart (the skip).
+        let mut narrow = painted_chain();
+        narrow.erase(16..19, 4);
+        let split = narrow.link(params(1, 30.0));
+        assert_eq!(split.len(), 2, "{split:?}");
+        let held = narrow.link_after(params(1, 30.0), &whole);
+        assert_eq!(paths(&held), paths(&whole));
+        // Once the stroke has split, it stays split until the trace closes the gap itself.
+        assert_eq!(
+            paths(&narrow.link_after(params(1, 30.0), &split)),
+            paths(&split)
+        );
+        // Five pixels: wider than a link may skip, it opens.
+        let mut wide = painted_chain();
+        wide.erase(15..20, 4);
+        assert_eq!(wide.link_after(params(1, 30.0), &whole).len(), 2);
     }
 
     #[test]

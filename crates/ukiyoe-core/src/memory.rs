@@ -175,6 +175,12 @@ impl ObjectChains {
         Some(self.chains[c].reversed[k])
     }
 
+    /// Whether local edge `edge` was in exactly one place of the chains: traced in one piece.
+    pub fn in_one_piece(&self, edge: u32) -> bool {
+        let mut places = self.places_of(edge);
+        places.next().is_some() && places.next().is_none()
+    }
+
     /// Whether local edge `edge` was in one of the chains.
     pub fn remembers(&self, edge: u32) -> bool {
         self.places_of(edge).next().is_some()

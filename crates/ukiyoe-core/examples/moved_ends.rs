@@ -1,0 +1,167 @@
+//! Where the stroke ends that move come from: an orbit of one shared model at 720p (reference
+//! images from the benches' CPU rasteriser) analysed with chain memory, each end that moved
+//! more than 3 px against the frame before sorted by what happened to its stroke:
+//!
+//! ```text
+//! cargo run --release -p ukiyoe-core --example moved_ends -- [MODEL] [FRAMES] [STEP_DEG]
+//! ```
+
+#[path = "../benches/models/mod.rs"]
+#[allow(dead_code)]
+mod models;
+#[path = "../benches/raster/mod.rs"]
+mod raster;
+
+use std::collections::{BTreeMap, HashMap, HashSet};
+
+use glam::Vec2;
+use models::{framed, grid, load, orbit_camera};
+use ukiyoe_core::frame::Timings;
+use ukiyoe_core::lines::{analyse, scene_important_edges};
+use ukiyoe_core::link::Polyline;
+use ukiyoe_core::memory::ChainMemory;
+use ukiyoe_core::scan::IdImage;
+
+/// The coherence bench's tolerance for an end that stayed.
+const MOVED_PX: f32 = 3.0;
+
+/// Why an end of `stroke` (its head or tail) moved, given the strokes of the frame before
+/// (`old`, by id), their edges, and this frame's visible ids and drawn edges (by stroke id).
+fn cause(
+    stroke: &Polyline,
+    head: bool,
+    old: &HashMap<u64, &Polyline>,
+    old_edges: &HashSet<u32>,
+    visible: &HashSet<u32>,
+    drawn: &HashMap<u32, u64>,
+) -> &'static str {
+    let end_edge = |p: &Polyline| {
+        if head {
+            p.edges[0]
+        } else {
+            p.edges[p.edges.len() - 1]
+        }
+    };
+    let edge = end_edge(stroke);
+    let Some(before) = old.get(&stroke.id) else {
+        if !stroke.edges.iter().any(|e| old_edges.contains(e)) {
+            return "new id on new edges (fragment)";
+        }
+        // Split off: how the old stroke went on from this end's edge, outside this stroke.
+        let Some(s) = old.values().find(|s| s.edges.contains(&edge)) else {
+            return "split off, its end edge new";
+        };
+        let k = s.edges.iter().position(|&e| e == edge).unwrap();
+        let beyond = [k.checked_sub(1), Some(k + 1)]
+            .into_iter()
+            .flatten()
+            .filter_map(|k| s.edges.get(k))
+            .find(|n| !stroke.edges.contains(n));
+        return match beyond {
+            None => "split off, at the old stroke's end",
+            Some(n) if !visible.contains(n) => "split off, the old link's edge hidden now",
+            Some(n) => match drawn.get(n) {
+                Some(&id) if id == s.id => "split off, the old link's edge in the old stroke",
+                Some(_) => "split off, the old link's edge in another stroke",
+                None => "split off, the old link's edge visible but not drawn",
+            },
+        };
+    };
+    if end_edge(before) == edge {
+        return "same end edge (slid along it)";
+    }
+    let Some(k) = before.edges.iter().position(|&e| e == edge) else {
+        return "grown onto new edges";
+    };
+    // The chain shrank: what became of the edge it went on to before.
+    let next = if head { k.checked_sub(1) } else { Some(k + 1) };
+    match next.and_then(|k| before.edges.get(k)) {
+        None => "shrunk (end edge now run the other way)",
+        Some(n) if !visible.contains(n) => "shrunk, its next edge hidden now",
+        Some(n) => match drawn.get(n) {
+            Some(&id) if id == stroke.id => "shrunk, its next edge elsewhere in the stroke",
+            Some(_) => "shrunk, its next edge in another stroke",
+            None => "shrunk, its next edge visible but not drawn",
+        },
+    }
+}
+
+fn visible_ids(ids: &IdImage) -> HashSet<u32> {
+    let grid = ids.grid();
+    (0..grid.height as i32)
+        .flat_map(|y| (0..grid.width as i32).map(move |x| ids.get(x, y)))
+        .filter(|&id| id != 0)
+        .collect()
+}
+
+fn path_ends(p: &Polyline) -> [Vec2; 2] {
+    [p.points[0], p.points[p.points.len() - 1]]
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let name = args.next().unwrap_or_else(|| "trumpet".into());
+    let frames: usize = args
+        .next()
+        .map_or(36, |a| a.parse().expect("a frame count"));
+    let step: f32 = args
+        .next()
+        .map_or(0.25, |a| a.parse().expect("a step in degrees"));
+    let output = grid(1280, 720);
+    let Some(mesh) = load(&name) else {
+        eprintln!("no shared model {name}");
+        std::process::exit(1);
+    };
+    let (scene, _) = framed(mesh, output);
+    let mut memory = ChainMemory::default();
+    let mut before: Option<Vec<Polyline>> = None;
+    let mut causes: BTreeMap<&str, u32> = BTreeMap::new();
+    let mut ends = 0u32;
+    for i in 0..frames {
+        let camera = orbit_camera(&scene, 30.0 + i as f32 * step, output);
+        let edges = scene_important_edges(&scene, &camera).expect("valid scene");
+        let ids = raster::reference_image(&scene, &camera, &edges, output);
+        let strokes = analyse(
+            &scene,
+            &camera,
+            &edges,
+            &ids,
+            output,
+            Some(&mut memory),
+            &mut Timings::default(),
+        )
+        .expect("valid frame")
+        .polylines;
+        if let Some(old) = &before {
+            let old_ends: Vec<Vec2> = old.iter().flat_map(path_ends).collect();
+            let old_by_id: HashMap<u64, &Polyline> = old.iter().map(|p| (p.id, p)).collect();
+            let old_edges: HashSet<u32> = old.iter().flat_map(|p| p.edges.clone()).collect();
+            let visible = visible_ids(&ids);
+            let drawn: HashMap<u32, u64> = strokes
+                .iter()
+                .flat_map(|p| p.edges.iter().map(move |&e| (e, p.id)))
+                .collect();
+            for p in &strokes {
+                for (end, head) in path_ends(p).into_iter().zip([true, false]) {
+                    ends += 1;
+                    if old_ends.iter().all(|q| q.distance(end) > MOVED_PX) {
+                        let c = cause(p, head, &old_by_id, &old_edges, &visible, &drawn);
+                        *causes.entry(c).or_default() += 1;
+                    }
+                }
+            }
+        }
+        before = Some(strokes);
+    }
+    let moved: u32 = causes.values().sum();
+    println!(
+        "{name}, {step} deg orbit: {moved} of {ends} stroke ends moved > {MOVED_PX} px ({:.2} %)",
+        100.0 * moved as f64 / ends.max(1) as f64
+    );
+    for (c, n) in &causes {
+        println!(
+            "  {n:>5}  {:>5.1} %  {c}",
+            100.0 * *n as f64 / moved.max(1) as f64
+        );
+    }
+}
