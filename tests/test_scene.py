@@ -116,13 +116,20 @@ def test_bad_sources_and_attributes() -> None:
     np.testing.assert_array_equal(obj.transform, np.eye(4))
 
 
-def test_lights() -> None:
-    scene = cube_scene()
+def test_lights(renderer: ue.Renderer) -> None:
+    scene = cube_scene(fill=ue.Bokashi2())
     light = scene.lights[0]
     assert light.position == (-3.0, 5.0, 4.0) and light.strength is None
-    # None: full strength at the scene centre, i.e. the squared distance to it.
-    lights = scene._native()["lights"]
-    assert lights[0][1] == pytest.approx(9 + 25 + 16)
+    # None: full strength at the scene centre, i.e. the squared distance to it (the core
+    # works it out): the same picture as that strength given, another strength differs.
+    given = cube_scene(fill=ue.Bokashi2())
+    given.lights[0] = ue.Light((-3.0, 5.0, 4.0), 9 + 25 + 16)
+    weaker = cube_scene(fill=ue.Bokashi2())
+    weaker.lights[0] = ue.Light((-3.0, 5.0, 4.0), 10.0)
+    default, same, other = (
+        renderer.render_frame(s, cube_camera()).image for s in (scene, given, weaker)
+    )
+    assert np.array_equal(default, same) and not np.array_equal(default, other)
     assert scene.add_light((0, 1, 0), 2.5).strength == 2.5
     with pytest.raises(ValueError, match="light strength"):
         scene.add_light((0, 1, 0), -1)

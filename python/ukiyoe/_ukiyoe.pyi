@@ -101,10 +101,11 @@ _SceneObject = object
 
 class _SceneDesc(TypedDict):
     """A scene, by name (``ukiyoe.Scene._native``): each object beside the 16 floats of its
-    row-major object-to-world matrix for the frame, each light as (position, strength)."""
+    row-major object-to-world matrix for the frame, each light as (position, strength), the
+    strength None for full strength at the centre of the visible objects."""
 
     objects: list[tuple[_SceneObject, tuple[float, ...]]]
-    lights: list[tuple[_Vec3, float]]
+    lights: list[tuple[_Vec3, float | None]]
 
 _PolylineOut = tuple[
     int,
@@ -116,10 +117,12 @@ _PolylineOut = tuple[
     npt.NDArray[np.uint8],
     bool,
     npt.NDArray[np.float32],
+    int,
 ]
 """(object index, (k, 2) float32 points, (m,) uint32 global edge ids, stroke id, brush
 origin, (m,) float32 brush coordinate per edge, (m,) uint8 kind flags per edge, visible:
-False for a hidden line, (k,) float32 width factor per point, empty when it does not vary)."""
+False for a hidden line, (k,) float32 width factor per point, empty when it does not vary,
+the stroke's kind flag by most of its edges, 0 for none)."""
 
 _Timings = list[tuple[str, float]]
 """(stage, milliseconds) in pipeline order."""

@@ -9,9 +9,10 @@ import numpy as np
 
 from . import _ukiyoe
 from ._checks import _count, _flag, _number
+from ._kinds import _KIND_FLAGS
 from .camera import Camera
 from .errors import _type_error
-from .frame import Frame, Stroke, stroke_kind
+from .frame import Frame, Stroke
 from .scene import Scene, _native_view, _readonly
 from .styles import PAPER_COLOUR, RGB, ColourLike, LineStyle, rgb
 
@@ -222,7 +223,7 @@ def _scene(scene: Scene, camera: Camera) -> tuple[Any, Any]:
 
 
 NativePolyline = tuple[
-    int, np.ndarray, np.ndarray, int, float, np.ndarray, np.ndarray, bool, np.ndarray
+    int, np.ndarray, np.ndarray, int, float, np.ndarray, np.ndarray, bool, np.ndarray, int
 ]
 """A polyline as the native module gives it (see ``_ukiyoe.pyi``)."""
 
@@ -232,12 +233,12 @@ def strokes_from(scene: Scene, polylines: list[NativePolyline]) -> tuple[Stroke,
     strokes = []
     # Per object: whether its style inks or scales some kind of line apart (looked up once).
     apart: dict[int, bool] = {}
-    for obj, points, edges, stroke_id, origin, arcs, kinds, visible, factors in polylines:
+    for obj, points, edges, stroke_id, origin, arcs, kinds, visible, factors, kind in polylines:
         lines = scene.objects[obj].lines
         if obj not in apart:
             apart[obj] = _kinds_apart(lines)
         ink, scale = (
-            _ink_and_width_scale(lines, kinds) if apart[obj] else (cast(RGB, lines.ink), 1.0)
+            _ink_and_width_scale(lines, kind) if apart[obj] else (cast(RGB, lines.ink), 1.0)
         )
         dash, opacity = None, 1.0
         if not visible:
@@ -274,6 +275,10 @@ def strokes_from(scene: Scene, polylines: list[NativePolyline]) -> tuple[Stroke,
     return tuple(strokes)
 
 
+_KIND_OF_FLAG = {flag: kind for kind, flag in _KIND_FLAGS.items()}
+"""Each kind by its flag."""
+
+
 def _kinds_apart(lines: LineStyle) -> bool:
     """Whether ``lines`` inks or scales some kind of line apart from the others."""
     scales = (lines.silhouette_width_scale, lines.boundary_width_scale, lines.crease_width_scale)
@@ -281,12 +286,13 @@ def _kinds_apart(lines: LineStyle) -> bool:
     return any(s != 1.0 for s in scales) or any(i is not None for i in inks)
 
 
-def _ink_and_width_scale(lines: LineStyle, kinds: np.ndarray) -> tuple[RGB, float]:
-    """The ink and width scale of a stroke of edges of ``kinds`` in a style that sets some
-    kind apart (see :func:`_kinds_apart`)."""
+def _ink_and_width_scale(lines: LineStyle, kind_flag: int) -> tuple[RGB, float]:
+    """The ink and width scale of a stroke of kind ``kind_flag`` (as the core counts
+    :attr:`Stroke.kind`; 0 for none) in a style that sets some kind apart (see
+    :func:`_kinds_apart`)."""
     # The style stored its inks as RGB when it was made.
     ink = cast(RGB, lines.ink)
-    kind = stroke_kind(kinds)
+    kind = _KIND_OF_FLAG.get(kind_flag)
     if kind is None:
         return ink, 1.0
     kind_ink = getattr(lines, f"{kind}_ink")

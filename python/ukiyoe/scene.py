@@ -121,10 +121,6 @@ def _transform(value: Any, name: str = "transform") -> np.ndarray:
     return _readonly(array)
 
 
-_F32_TINY = float(np.finfo(np.float32).tiny)
-"""The smallest normal 32-bit float: a floor for derived strengths."""
-
-
 def _native_view(scene: Scene, camera: Camera) -> tuple[Any, Any]:
     """The native descriptions of ``scene`` and ``camera``, from the scene's origin."""
     origin = scene._origin()
@@ -718,20 +714,13 @@ class Scene:
         same)."""
         if origin is None:
             origin = self._origin()
-        objects = self._native_objects(origin)
-        lights = []
-        centre = None
-        for light in self.lights:
-            position = np.asarray(light.position, dtype=np.float64) - origin
-            strength = light.strength
-            if strength is None:
-                if centre is None:
-                    found = _ukiyoe.scene_bounds({"objects": objects, "lights": []})
-                    centre = np.zeros(3) if found is None else np.asarray(found[0])
-                # Full strength at the centre: the squared distance (eq. 8), however small.
-                strength = max(float(np.sum((position - centre) ** 2)), _F32_TINY)
-            lights.append((tuple(position.tolist()), strength))
-        return {"objects": objects, "lights": lights}
+        # A strength of None is full strength at the centre of the visible objects, which the
+        # core finds from the objects it has already read.
+        lights = [
+            (tuple((np.asarray(li.position, dtype=np.float64) - origin).tolist()), li.strength)
+            for li in self.lights
+        ]
+        return {"objects": self._native_objects(origin), "lights": lights}
 
     def __len__(self) -> int:
         return len(self.objects)

@@ -59,6 +59,17 @@ pub struct Light {
     pub strength: f32,
 }
 
+impl Light {
+    /// A light at `position` at full strength at `centre`: its strength is the squared
+    /// distance between them (eq. 8), however small.
+    pub fn full_strength_at(position: Vec3, centre: Vec3) -> Self {
+        Self {
+            position,
+            strength: position.distance_squared(centre).max(f32::MIN_POSITIVE),
+        }
+    }
+}
+
 /// Where the default light sits, in radii of the visible objects from their centre: above,
 /// left of and in front of them, the classic print's sun.
 pub const DEFAULT_LIGHT_OFFSET: Vec3 = Vec3::new(-2.0, 3.0, 2.5);
@@ -114,11 +125,10 @@ impl Scene {
     /// eq. 8); `None` when nothing is visible.
     pub fn default_light(&self) -> Option<Light> {
         let (centre, radius) = self.bounding_sphere()?;
-        let offset = DEFAULT_LIGHT_OFFSET * radius;
-        Some(Light {
-            position: centre + offset,
-            strength: offset.length_squared(),
-        })
+        Some(Light::full_strength_at(
+            centre + DEFAULT_LIGHT_OFFSET * radius,
+            centre,
+        ))
     }
 
     /// A sphere holding every visible object, for framing; `None` for an empty scene.

@@ -2,11 +2,12 @@
 //! attribute name, small dicts read by key, numpy arrays) and the core's types. No rendering
 //! logic lives here.
 
-use glam::{Mat4, Vec2};
+use glam::{Mat4, Vec2, Vec3};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use ukiyoe_core::camera::{Camera, Projection};
 use ukiyoe_core::frame::Timings;
+use ukiyoe_core::important::dominant_kind;
 use ukiyoe_core::link::Polyline;
 use ukiyoe_core::params::{EdgeKindSwitches, KindWidths, LineParams};
 use ukiyoe_core::scene::{Light, Object, Scene};
@@ -440,13 +441,14 @@ struct ObjectDesc<'py> {
 
 /// A scene, by name: `ukiyoe.Scene._native` gives a dict of `objects`, each a
 /// (`SceneObject`, 16 floats of its object → world matrix in row-major order), and `lights`,
-/// each (position, strength).
+/// each (position, strength), the strength None for full strength at the centre of the
+/// visible objects.
 #[derive(FromPyObject)]
 pub struct SceneDesc<'py> {
     #[pyo3(item)]
     objects: Vec<(ObjectDesc<'py>, [f32; 16])>,
     #[pyo3(item)]
-    lights: Vec<([f32; 3], f32)>,
+    lights: Vec<([f32; 3], Option<f32>)>,
 }
 
 impl SceneDesc<'_> {
@@ -467,15 +469,24 @@ impl SceneDesc<'_> {
                 visible: object.visible,
             })
             .collect();
-        let lights = self
-            .lights
-            .into_iter()
-            .map(|(position, strength)| Light {
-                position: position.into(),
-                strength,
-            })
-            .collect();
-        Scene { objects, lights }
+        let mut scene = Scene {
+            objects,
+            lights: Vec::with_capacity(self.lights.len()),
+        };
+        let mut centre = None;
+        for (position, strength) in self.lights {
+            let position = position.into();
+            scene.lights.push(match strength {
+                Some(strength) => Light { position, strength },
+                None => {
+                    let centre = *centre.get_or_insert_with(|| {
+                        scene.bounding_sphere().map_or(Vec3::ZERO, |(c, _)| c)
+                    });
+                    Light::full_strength_at(position, centre)
+                }
+            });
+        }
+        scene
     }
 }
 
@@ -487,7 +498,9 @@ pub fn mat4_from_rows(rows: [f32; 16]) -> Mat4 {
 /// One polyline: (object index, (k, 2) float32 points, (m,) uint32 global edge ids, stroke
 /// id, brush origin in pixels, (m,) float32 brush coordinate of each edge's start, (m,) uint8
 /// kind flags of each edge, whether it is visible (false for a hidden line), (k,) float32
-/// width factor of each point for its depth, empty when the width does not vary).
+/// width factor of each point for its depth, empty when the width does not vary, and the
+/// stroke's kind flag by most of its edges, 0 for none: Python inks and scales strokes by it,
+/// a per-stroke count that costs more there than here).
 pub type PolylineOut<'py> = (
     u32,
     Bound<'py, PyArray2<f32>>,
@@ -498,6 +511,7 @@ pub type PolylineOut<'py> = (
     Bound<'py, PyArray1<u8>>,
     bool,
     Bound<'py, PyArray1<f32>>,
+    u8,
 );
 
 pub fn polylines_out<'py>(
@@ -518,6 +532,7 @@ pub fn polylines_out<'py>(
                 PyArray1::from_slice(py, &p.edge_kinds),
                 !p.hidden,
                 PyArray1::from_slice(py, &p.width_factors),
+                dominant_kind(&p.edge_kinds),
             ))
         })
         .collect()
