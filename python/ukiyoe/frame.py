@@ -67,7 +67,9 @@ class Stroke:
     ``(m,) float32`` is the brush coordinate, in pixels of arc length, where each edge's part
     of the stroke begins, and ``arc_origin_px`` the coordinate at the first point: the brush
     texture is laid along this coordinate, which a coherent renderer carries over from the
-    frame before so that the texture stays on the model. Strokes straight from
+    frame before so that the texture stays on the model (where the view lengthens or shortens
+    the stroke's edges on screen it also stretches the coordinate, by at most a quarter, so
+    it need not be exactly the arc length). Strokes straight from
     :func:`ukiyoe.stages.link` (reference pixels, before the chain memory) have ``id`` 0 and
     no ``edge_arc_px``.
 

@@ -54,8 +54,9 @@ class RibbonMesh:
 
     ``positions`` ``(n, 2) float32``; ``along_px`` arc length from the polyline start;
     ``across`` -1 on the left of travel, +1 on the right; ``length_px`` the polyline's length;
-    ``width_px`` the stroke width; ``arc_origin_px`` the brush coordinate where ``along_px``
-    is 0; ``polyline`` and ``object`` ``(n,) uint32`` owners; ``kind`` ``(n,) uint32`` the
+    ``width_px`` the stroke width; ``arc_origin_px`` the brush coordinate less ``along_px``
+    (the polyline's coordinate where ``along_px`` is 0, as the stages draw no stretched
+    brush); ``polyline`` and ``object`` ``(n,) uint32`` owners; ``kind`` ``(n,) uint32`` the
     polyline's kind of line as one flag bit (boundary 1, crease 2, silhouette 4; 0 for none),
     which picks its ink and width; ``triangles`` ``(t, 3) uint32`` indices into the vertices.
     """

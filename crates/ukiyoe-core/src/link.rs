@@ -36,6 +36,10 @@ pub struct Polyline {
     /// The brush coordinate (output pixels of arc length) at the first point: chosen so that
     /// edges shared with the previous frame keep their place along the brush.
     pub arc_origin_px: f32,
+    /// How much the brush is stretched along the stroke: its coordinate runs
+    /// `1 + arc_stretch` pixels per pixel of arc length (0 but where the chain memory holds
+    /// the brush on edges whose projected lengths change).
+    pub arc_stretch: f32,
     /// Per edge: the brush coordinate where its part begins (empty until assigned).
     pub edge_arc_px: Vec<f32>,
     /// Per edge: its [`crate::important::kind`] flags this frame (empty until assigned).

@@ -60,6 +60,19 @@ const GROWTH_SNAP_PX: f32 = 32.0;
 /// last frame.
 const GROWTH_MAX_EDGES: usize = 8;
 
+/// Shared edges at least this far apart along a stroke (output pixels) measure how much its
+/// brush must stretch to stay on them; closer ones measure the trace's noise.
+const STRETCH_SPAN_PX: f32 = 8.0;
+
+/// The share of a brush's stretch given up each frame, so that a stroke that stops
+/// lengthening or shortening slowly returns to the brush's own scale (a stroke of 200 px
+/// stretched by 2 % slides 0.08 px a frame at its far end for it).
+const STRETCH_EASE: f32 = 0.02;
+
+/// The most a brush is stretched or squeezed along a stroke: beyond it the texture would
+/// visibly change scale, and the stroke slides instead.
+const MAX_STRETCH: f32 = 0.25;
+
 /// Ends on edges shorter than this (output pixels) are not held.
 const MIN_EDGE_PX: f32 = 0.01;
 
@@ -79,6 +92,8 @@ pub struct RememberedChain {
     pub ends: [Vec2; 2],
     /// The brush coordinate (output pixels) at its first point.
     pub origin_px: f32,
+    /// Its brush's stretch (see [`Polyline::arc_stretch`]).
+    pub stretch: f32,
     /// Per edge: the arc length (output pixels) from the first point to where its part began.
     pub arc_px: Vec<f32>,
     /// Whether it was drawn (long enough).
@@ -372,20 +387,21 @@ impl ChainMemory {
             for (rank, i, arc, matched) in ranked {
                 order[i] = (index, rank, i);
                 let p = &mut polylines[i];
-                let (id, origin) = match (matched, previous) {
+                let (id, (origin, stretch)) = match (matched, previous) {
                     (Some(c), Some(previous)) => {
                         let old = &previous.chains[c];
-                        (old.id, carried_origin(previous, c, p, &arc, local))
+                        (old.id, carried_brush(previous, c, p, &arc, local))
                     }
                     _ => {
                         let id = next_id;
                         next_id += 1;
-                        (id, 0.0)
+                        (id, (0.0, 0.0))
                     }
                 };
                 p.id = id;
                 p.arc_origin_px = origin;
-                p.edge_arc_px = arc.iter().map(|a| a + origin).collect();
+                p.arc_stretch = stretch;
+                p.edge_arc_px = arc.iter().map(|a| origin + (1.0 + stretch) * a).collect();
 
                 let p = &polylines[i];
                 let ends_along = [End::First, End::Last].map(|side| {
@@ -398,6 +414,7 @@ impl ChainMemory {
                     reversed: p.edge_reversed.clone(),
                     ends: path_ends(p),
                     origin_px: origin,
+                    stretch,
                     arc_px: arc,
                     drawn: false,
                     frames: match (matched, previous) {
@@ -724,18 +741,25 @@ fn runs_against(
     against > with
 }
 
-/// The brush origin for polyline `p` matched to previous chain `c`: the old origin plus the
-/// median, over the edges both travel the same way, of how far their arc length from the
-/// first point fell (exactly the old origin when nothing moved).
-fn carried_origin(
+/// The brush for polyline `p` (arc lengths `arc` where its edges' parts begin) matched to
+/// previous chain `c`: its origin and stretch, so that the edges both travel the same way
+/// keep their brush coordinates (Kalnins et al. 2003 fit both, as a turning view lengthens
+/// and shortens the projected edges: an origin alone leaves the far end of a long stroke
+/// sliding). The stretch is the median of how far the old coordinates ran per pixel of arc
+/// between shared edges at least [`STRETCH_SPAN_PX`] apart, eased towards none by
+/// [`STRETCH_EASE`] a frame and kept within ±[`MAX_STRETCH`]; the origin is then the median
+/// of what each shared edge asks. Exactly the old brush when nothing moved.
+fn carried_brush(
     previous: &ObjectChains,
     c: usize,
     p: &Polyline,
     arc: &[f32],
     local: impl Fn(u32) -> u32,
-) -> f32 {
+) -> (f32, f32) {
     let old = &previous.chains[c];
-    let mut shifts: Vec<f32> = p
+    let was = |k: usize| old.origin_px + (1.0 + old.stretch) * old.arc_px[k];
+    // (arc length now, brush coordinate then) of each shared edge, in this polyline's order.
+    let shared: Vec<(f32, f32)> = p
         .edges
         .iter()
         .zip(&p.edge_reversed)
@@ -744,15 +768,37 @@ fn carried_origin(
             let (_, k) = previous
                 .places_of(local(e))
                 .find(|&(chain, _)| chain == c)?;
-            (old.reversed[k] == reversed).then(|| old.arc_px[k] - a)
+            (old.reversed[k] == reversed).then(|| (a, was(k)))
         })
-        .filter(|s| s.is_finite())
+        .filter(|(a, b)| a.is_finite() && b.is_finite())
         .collect();
-    if shifts.is_empty() {
-        return 0.0;
+    if shared.is_empty() {
+        return (0.0, 0.0);
     }
-    shifts.sort_by(f32::total_cmp);
-    old.origin_px + shifts[shifts.len() / 2]
+    let mut rates = Vec::new();
+    let mut anchor = shared[0];
+    for &(a, b) in &shared[1..] {
+        if (a - anchor.0).abs() >= STRETCH_SPAN_PX {
+            rates.push((b - anchor.1) / (a - anchor.0));
+            anchor = (a, b);
+        }
+    }
+    let stretch = match median(&mut rates) {
+        Some(rate) if rate.is_finite() => rate - 1.0,
+        _ => old.stretch,
+    };
+    let stretch = (stretch * (1.0 - STRETCH_EASE)).clamp(-MAX_STRETCH, MAX_STRETCH);
+    let mut shifts: Vec<f32> = shared
+        .iter()
+        .map(|&(a, b)| b - (1.0 + stretch) * a)
+        .collect();
+    (median(&mut shifts).unwrap_or(0.0), stretch)
+}
+
+/// The median of `values` (the upper one of an even count), sorting them.
+fn median(values: &mut [f32]) -> Option<f32> {
+    values.sort_by(f32::total_cmp);
+    values.get(values.len() / 2).copied()
 }
 
 #[cfg(test)]
@@ -964,6 +1010,46 @@ pub(crate) mod tests {
         let mut third = vec![line(0.0, &[1, 2])];
         memory.carry(&scene, &edges(), &flat(&scene), &mut third);
         assert_eq!(third[0].min_length_offset_px, 0.0);
+    }
+
+    /// Last frame's chain over local edges 0–4 with its brush at `arc_px` (origin 0,
+    /// `stretch`), as the only chain.
+    fn remembered(arc_px: Vec<f32>, stretch: f32) -> ObjectChains {
+        let chain = RememberedChain {
+            id: 1,
+            edges: vec![0, 1, 2, 3, 4],
+            reversed: vec![false; 5],
+            ends: [Vec2::ZERO, Vec2::new(50.0, 0.0)],
+            origin_px: 0.0,
+            stretch,
+            arc_px,
+            drawn: true,
+            frames: 2,
+            ends_along: [None, None],
+        };
+        ObjectChains::new(0, LineParams::default(), vec![chain])
+    }
+
+    #[test]
+    fn a_lengthening_stroke_stretches_its_brush_to_keep_its_edges_in_place() {
+        let tens = vec![0.0, 10.0, 20.0, 30.0, 40.0];
+        let p = line(0.0, &[1, 2, 3, 4, 5]);
+        // The edges now project 11 px long: an origin alone would leave the stroke's ends
+        // 2 px off their brush coordinates; stretched, every edge stays within 0.1 px.
+        let elevens: Vec<f32> = (0..5).map(|k| 11.0 * k as f32).collect();
+        let (origin, stretch) =
+            carried_brush(&remembered(tens.clone(), 0.0), 0, &p, &elevens, |e| e - 1);
+        assert!(stretch < 0.0 && stretch > -MAX_STRETCH, "{stretch}");
+        for (a, was) in elevens.iter().zip(&tens) {
+            assert!((origin + (1.0 + stretch) * a - was).abs() < 0.1);
+        }
+        // Unmoved, the brush is the old one exactly; a stretch eases off a little a frame.
+        assert_eq!(
+            carried_brush(&remembered(tens.clone(), 0.0), 0, &p, &tens, |e| e - 1),
+            (0.0, 0.0)
+        );
+        let (_, eased) = carried_brush(&remembered(tens.clone(), 0.1), 0, &p, &tens, |e| e - 1);
+        assert!((eased - 0.1 * (1.0 - STRETCH_EASE)).abs() < 1e-6, "{eased}");
     }
 
     #[test]

@@ -22,7 +22,9 @@ pub struct StripVertex {
     pub length_px: f32,
     /// The stroke width in output pixels.
     pub width_px: f32,
-    /// The brush coordinate at `along_px` = 0 (the polyline's `arc_origin_px`).
+    /// The brush coordinate here less `along_px` (the polyline's `arc_origin_px` where its
+    /// brush is not stretched): the shader adds the two, and interpolating both along the
+    /// ribbon keeps a stretched brush exact.
     pub arc_origin_px: f32,
     /// Index of the polyline in the slice given to [`build_strips`].
     pub polyline: u32,
@@ -91,8 +93,9 @@ const SAME_POINT_PX: f32 = 1e-3;
 /// `min_length_offset_px`) dropped. A rib at each vertex is perpendicular to v[i+1] − v[i−1]
 /// (the single segment at the ends), half the width on each side, and corner ribs are
 /// lengthened by f = |r| / (r · n), with n the mean of the two adjacent segment normals
-/// (exactly the mitre when the two segments are equally long), capped by the scale limit. The brush runs along the arc length from the polyline's
-/// `arc_origin_px`.
+/// (exactly the mitre when the two segments are equally long), capped by the scale limit. The
+/// brush runs along the arc length from the polyline's `arc_origin_px`, stretched by its
+/// `arc_stretch`.
 pub fn build_strips(
     polylines: &[Polyline],
     reference: PixelGrid,
@@ -141,6 +144,11 @@ pub fn build_strips(
         } else {
             0.0
         };
+        let stretch = if polyline.arc_stretch.is_finite() {
+            polyline.arc_stretch
+        } else {
+            0.0
+        };
         let n = points.len();
         for i in 0..n {
             let factor = polyline
@@ -159,7 +167,7 @@ pub fn build_strips(
                     across,
                     length_px: total,
                     width_px: width,
-                    arc_origin_px,
+                    arc_origin_px: arc_origin_px + stretch * along[i],
                     polyline: index as u32,
                     object: polyline.object,
                     kind: u32::from(kind) | if polyline.hidden { HIDDEN_STROKE } else { 0 },
@@ -380,6 +388,20 @@ mod tests {
         );
         let bytes: &[u8] = bytemuck::cast_slice(&strips.vertices);
         assert_eq!(bytes.len(), 4 * 40);
+    }
+
+    #[test]
+    fn a_stretched_brush_runs_faster_along_the_ribbon() {
+        let mut p = polyline(0, &[(0., 0.), (10., 0.), (30., 0.)]);
+        (p.arc_origin_px, p.arc_stretch) = (5.0, 0.1);
+        let strips = build_strips(&[p], GRID, GRID, &[params(2., 0., 3.)]);
+        // What the stroke shader takes as the brush coordinate: origin + along.
+        let brush: Vec<f32> = strips
+            .vertices
+            .iter()
+            .map(|v| v.arc_origin_px + v.along_px)
+            .collect();
+        assert_eq!(brush, vec![5.0, 5.0, 16.0, 16.0, 38.0, 38.0]);
     }
 
     #[test]
