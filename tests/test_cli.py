@@ -249,7 +249,8 @@ def test_bench_prints_a_table(gpu: ue.AdapterInfo, cube_obj: Path) -> None:
     assert lines[0].split()[:3] == ["scene", "tris", "edges"] and "fps" in lines[0]
     row = lines[2].split()
     assert row[0] == "cube" and row[1] == "12"
-    assert float(row[-3]) > 0  # fps
+    assert lines[0].rstrip().endswith("orbit fps")
+    assert float(row[-4]) > 0 and float(row[-1]) > 0  # fps, orbit fps
 
 
 def test_bench_soak_samples_memory_and_frame_time(gpu: ue.AdapterInfo) -> None:

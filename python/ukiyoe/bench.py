@@ -5,7 +5,9 @@ The paper (Table 1) renders Boxes (36 triangles), Magnolia (1372), Tower (3676),
 procedural here; the others come from the shared test models when they are present. Each
 scene reports the median milliseconds of every stage, the frames per second that the median
 total gives, and the ratio of that total to a plain render of the same scene (the cost of
-the ukiyo-e look over drawing the scene at all).
+the ukiyo-e look over drawing the scene at all). The orbit fps are sustained: as many frames
+again, each 1° further round, timed from Python end to end (stroke memory, `Stroke`s and all),
+as the viewer and `ukiyoe turntable` draw them.
 """
 
 from __future__ import annotations
@@ -46,13 +48,15 @@ PAPER_MODELS = ("magnolia", "teapot", "trumpet")
 @dataclass(frozen=True)
 class BenchResult:
     """Median timings of one scene: ``stages`` maps :data:`ukiyoe.STAGES` to milliseconds;
-    ``plain_ms`` is the median plain render."""
+    ``plain_ms`` is the median plain render; ``orbit_fps`` the frames per second sustained
+    over an orbit, measured from Python."""
 
     name: str
     triangles: int
     stages: dict[str, float] = field(default_factory=dict)
     plain_ms: float = 0.0
     strokes: int = 0
+    orbit_fps: float = 0.0
 
     @property
     def fps(self) -> float:
@@ -143,13 +147,26 @@ def _time_scene(
         start = time.perf_counter()
         renderer.render_plain(scene, camera)
         plain.append((time.perf_counter() - start) * 1000.0)
+    orbit = [
+        Camera.fit(scene, 30.0 + _ORBIT_STEP_DEG * (k + 1), 20.0, renderer.aspect)
+        for k in range(frames)
+    ]
+    start = time.perf_counter()
+    for view in orbit:
+        renderer.render_frame(scene, view)
+    orbit_s = time.perf_counter() - start
     return BenchResult(
         name=name,
         triangles=sum(o.mesh.triangle_count for o in scene.objects),
         stages={stage: statistics.median(v) for stage, v in samples.items()},
         plain_ms=statistics.median(plain),
         strokes=strokes,
+        orbit_fps=frames / orbit_s if orbit_s > 0 else float("inf"),
     )
+
+
+_ORBIT_STEP_DEG = 1.0
+"""Azimuth per frame of the sustained orbit: a brisk turn at 60 fps."""
 
 
 def run_bench(
@@ -161,7 +178,8 @@ def run_bench(
     reference_scale: float = 1.0,
 ) -> list[BenchResult]:
     """Times ``models`` (default: :func:`paper_scenes`) at ``size``: ``frames`` timed frames
-    after ``warmup`` untimed ones, each followed by a plain render."""
+    after ``warmup`` untimed ones, each followed by a plain render, then ``frames`` frames of
+    an orbit."""
     scenes: Iterable[tuple[str, Scene]]
     if models:
         scenes = [(Path(m).stem, _model(m)) for m in models]
@@ -189,8 +207,17 @@ _COLUMNS = (
 
 
 def format_table(results: Sequence[BenchResult]) -> str:
-    """A plain-text table: one row per scene, median ms per stage, fps and plain ratio."""
-    header = ["scene", "tris", *(label for _, label in _COLUMNS), "fps", "plain", "ratio"]
+    """A plain-text table: one row per scene, median ms per stage, fps, plain ratio and the
+    fps sustained over an orbit."""
+    header = [
+        "scene",
+        "tris",
+        *(label for _, label in _COLUMNS),
+        "fps",
+        "plain",
+        "ratio",
+        "orbit fps",
+    ]
     rows = [header]
     for r in results:
         rows.append(
@@ -201,6 +228,7 @@ def format_table(results: Sequence[BenchResult]) -> str:
                 f"{r.fps:.1f}",
                 f"{r.plain_ms:.2f}",
                 f"{r.plain_ratio:.2f}x",
+                f"{r.orbit_fps:.1f}",
             ]
         )
     widths = [max(len(row[i]) for row in rows) for i in range(len(header))]
