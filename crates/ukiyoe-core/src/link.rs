@@ -616,12 +616,13 @@ impl<'a> Linker<'a> {
         Cow::Owned(joined)
     }
 
-    /// Piece `k` of local edge `edge` (projected as `edge_px`), connected to each end where the edge's previous chain
-    /// went on from that end and the segment, the outermost one there, stops short of it by
-    /// at most `max_skip_px` (then it runs to the exact end). A stroke that was joined there
-    /// holds together while the traced pixels near the vertex come and go; the paper's rule
-    /// decides everywhere else. (An inner segment is left alone: the gap between two segments
-    /// of one edge is no gap at its end, and the chain that went on there is the outer one's.)
+    /// Piece `k` of local edge `edge` (projected as `edge_px`), connected to each end where the
+    /// edge's previous chain went on from that end and the piece, the outermost one there,
+    /// stops short of it by at most `max_skip_px` (then it runs to the exact end). A stroke
+    /// that was joined there holds together while the traced pixels near the vertex come and
+    /// go; the paper's rule decides everywhere else. (An inner piece is left alone: the gap
+    /// between two pieces of one edge is no gap at its end, and the chain that went on there
+    /// is the outer one's.)
     fn settle(
         &self,
         object: usize,

@@ -259,10 +259,11 @@ impl ChainMemory {
     ///
     /// A new chain takes the id of the previous chain it shares the most edges with, the
     /// largest overlaps matched first, each previous chain once; ties go to the earlier
-    /// chain. Its origin is the median, over the shared edges travelled the same way, of how
-    /// far the brush coordinate would otherwise move. Unmatched chains get new ids. A matched
-    /// chain's ends on the same edges as before are held (see [`END_HOLD_PX`]); `pixel_of` gives where each object's
-    /// vertices project, to place them along their edges.
+    /// chain. Its brush is fitted to keep the shared edges travelled the same way on their
+    /// old brush coordinates (an origin and a stretch, see `carried_brush`). Unmatched chains
+    /// get new ids. A matched chain's ends on the same edges as before are held (see
+    /// [`END_HOLD_PX`]); `pixel_of` gives where each object's vertices project, to place them
+    /// along their edges.
     pub fn carry(
         &mut self,
         scene: &Scene,
