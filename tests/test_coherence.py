@@ -51,6 +51,22 @@ def test_a_still_view_with_an_edge_in_two_pieces_is_identical(gpu: ue.AdapterInf
     assert _same(first, second) and _same(second, third)
 
 
+# After a turn, a still view settles (held ends catch up a step a frame) and then stays: the
+# brushes a turn stretched are held as they are, not eased on frame after frame.
+def test_a_still_view_after_a_turn_settles_and_stays(gpu: ue.AdapterInfo) -> None:
+    scene = _teapot()
+    renderer = ue.Renderer(640, 360)
+    cameras = _orbit(scene, 6, 2.0, renderer.aspect)
+    for camera in cameras:
+        renderer.render_frame(scene, camera)
+    frames = [renderer.render_frame(scene, cameras[-1]) for _ in range(2)]
+    while not _same(frames[-2], frames[-1]) and len(frames) < 30:
+        frames.append(renderer.render_frame(scene, cameras[-1]))
+    assert _same(frames[-2], frames[-1]), "the still view never settled"
+    assert _same(frames[-1], renderer.render_frame(scene, cameras[-1]))
+    assert any(s.edge_arc_px.size and s.arc_origin_px != 0 for s in frames[-1].strokes)
+
+
 def test_a_sequence_from_reset_is_the_same_sequence(gpu: ue.AdapterInfo) -> None:
     scene = _teapot()
     renderer = ue.Renderer(640, 360)

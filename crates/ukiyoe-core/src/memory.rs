@@ -749,7 +749,7 @@ fn runs_against(
 /// sliding). The stretch is the median of how far the old coordinates ran per pixel of arc
 /// between shared edges at least [`STRETCH_SPAN_PX`] apart, eased towards none by
 /// [`STRETCH_EASE`] a frame and kept within ±[`MAX_STRETCH`]; the origin is then the median
-/// of what each shared edge asks. Exactly the old brush when nothing moved.
+/// of what each shared edge asks. Exactly the old brush when no edge moved along the stroke.
 fn carried_brush(
     previous: &ObjectChains,
     c: usize,
@@ -759,7 +759,9 @@ fn carried_brush(
 ) -> (f32, f32) {
     let old = &previous.chains[c];
     let was = |k: usize| old.origin_px + (1.0 + old.stretch) * old.arc_px[k];
-    // (arc length now, brush coordinate then) of each shared edge, in this polyline's order.
+    // (arc length now, brush coordinate then) of each shared edge, in this polyline's order,
+    // and whether every one of them is where it was.
+    let mut still = true;
     let shared: Vec<(f32, f32)> = p
         .edges
         .iter()
@@ -769,12 +771,18 @@ fn carried_brush(
             let (_, k) = previous
                 .places_of(local(e))
                 .find(|&(chain, _)| chain == c)?;
+            still &= old.reversed[k] == reversed && a == old.arc_px[k];
             (old.reversed[k] == reversed).then(|| (a, was(k)))
         })
         .filter(|(a, b)| a.is_finite() && b.is_finite())
         .collect();
     if shared.is_empty() {
         return (0.0, 0.0);
+    }
+    // A stroke that did not move keeps its brush exactly, eased or not: a still view after a
+    // turn stays still.
+    if still && shared.len() == p.edges.len() {
+        return (old.origin_px, old.stretch);
     }
     let mut rates = Vec::new();
     let mut anchor = shared[0];
@@ -1044,12 +1052,15 @@ pub(crate) mod tests {
         for (a, was) in elevens.iter().zip(&tens) {
             assert!((origin + (1.0 + stretch) * a - was).abs() < 0.1);
         }
-        // Unmoved, the brush is the old one exactly; a stretch eases off a little a frame.
+        // Unmoved, the brush is the old one exactly, stretched or not; moved, a stretch eases
+        // off a little a frame.
+        let stretched = remembered(tens.clone(), 0.1);
         assert_eq!(
-            carried_brush(&remembered(tens.clone(), 0.0), 0, &p, &tens, |e| e - 1),
-            (0.0, 0.0)
+            carried_brush(&stretched, 0, &p, &tens, |e| e - 1),
+            (0.0, 0.1)
         );
-        let (_, eased) = carried_brush(&remembered(tens.clone(), 0.1), 0, &p, &tens, |e| e - 1);
+        let shifted: Vec<f32> = tens.iter().map(|a| a + 1.0).collect();
+        let (_, eased) = carried_brush(&stretched, 0, &p, &shifted, |e| e - 1);
         assert!((eased - 0.1 * (1.0 - STRETCH_EASE)).abs() < 1e-6, "{eased}");
     }
 
