@@ -359,7 +359,7 @@ impl ChainMemory {
                                     was_end: &|e, r| local(e) == old_end && r == old_reversed,
                                     was_drawn: &|e| previous.drew(local(e)),
                                 };
-                                hold_growth(p, side, &growth, ab, held);
+                                hold_growth(p, side, &growth, ab, held, old.ends[side as usize]);
                             }
                         }
                     }
@@ -560,40 +560,51 @@ struct Growth<'a> {
 /// fraction `held`) into edges no stroke drew then, cuts it so that its end comes out from where
 /// it was at most [`END_STEP_PX`] a frame, staying [`END_HOLD_PX`] behind the traced end;
 /// growth beyond [`GROWTH_SNAP_PX`] is taken as traced. (Joined to another chain, it keeps
-/// what that one drew.)
-fn hold_growth(p: &mut Polyline, side: End, growth: &Growth<'_>, ab: [Vec2; 2], held: f32) {
+/// what that one drew.) Where that edge is no longer in the chain but its path passes within
+/// [`END_HOLD_PX`] of the old end (`old_end`), the end comes out from there alike.
+fn hold_growth(
+    p: &mut Polyline,
+    side: End,
+    growth: &Growth<'_>,
+    ab: [Vec2; 2],
+    held: f32,
+    old_end: Vec2,
+) {
     if side == End::First {
         p.reverse();
         let turned = Growth {
             was_end: &|e, r| (growth.was_end)(e, !r),
             was_drawn: growth.was_drawn,
         };
-        hold_growth(p, End::Last, &turned, ab, held);
+        hold_growth(p, End::Last, &turned, ab, held, old_end);
         p.reverse();
         return;
     }
     let count = p.edges.len();
-    let Some(j) = (1..count.min(GROWTH_MAX_EDGES + 1))
+    let ended_on = (1..count.min(GROWTH_MAX_EDGES + 1))
         .map(|m| count - 1 - m)
-        .find(|&j| (growth.was_end)(p.edges[j], p.edge_reversed[j]))
-    else {
-        return;
+        .find(|&j| (growth.was_end)(p.edges[j], p.edge_reversed[j]));
+    // Where the end was, and the points of the path it may be found on: along the edge it
+    // ended on, or, where that edge is in no longer (the end moved onto other edges, as a
+    // silhouette does when it passes from one edge to the next), the path's last
+    // GROWTH_SNAP_PX through the old end itself.
+    let (before, points, first_new) = match ended_on {
+        Some(j) => {
+            let [from, to] = p.edge_spans[j].map(|i| i as usize);
+            (ab[0].lerp(ab[1], held), from + 1..=to, j + 1)
+        }
+        None => (old_end, 1..=p.points.len().saturating_sub(1), 0),
     };
-    if p.edges[j + 1..].iter().any(|&e| (growth.was_drawn)(e)) {
-        return;
-    }
-    let before = ab[0].lerp(ab[1], held);
-    let [from, to] = p.edge_spans[j].map(|i| i as usize);
     let mut arc = 0.0;
-    let mut best = (f32::INFINITY, 0.0);
+    let mut best = (f32::INFINITY, 0.0, 0);
     for k in 1..p.points.len() {
         let (a, b) = (p.points[k - 1], p.points[k]);
         let length = a.distance(b);
-        if (from + 1..=to).contains(&k) && length > 0.0 {
+        if points.contains(&k) && length > 0.0 {
             let t = ((before - a).dot(b - a) / (length * length)).clamp(0.0, 1.0);
             let d = before.distance_squared(a.lerp(b, t));
             if d < best.0 {
-                best = (d, arc + t * length);
+                best = (d, arc + t * length, k);
             }
         }
         arc += length;
@@ -601,6 +612,22 @@ fn hold_growth(p: &mut Polyline, side: End, growth: &Growth<'_>, ab: [Vec2; 2], 
     let (was, now) = (best.1, arc);
     let grown = now - was;
     if !best.0.is_finite() || !(0.0..=GROWTH_SNAP_PX).contains(&grown) {
+        return;
+    }
+    // Off its old edge, only a path through the old end itself holds it there.
+    let beyond = match ended_on {
+        Some(_) => first_new,
+        None if best.0 <= END_HOLD_PX * END_HOLD_PX => p
+            .edge_spans
+            .iter()
+            .take_while(|s| (s[1] as usize) < best.2)
+            .count(),
+        None => return,
+    };
+    if p.edges[beyond.min(count)..]
+        .iter()
+        .any(|&e| (growth.was_drawn)(e))
+    {
         return;
     }
     cut_last(p, was + (grown - END_HOLD_PX).clamp(0.0, END_STEP_PX));
@@ -924,6 +951,52 @@ pub(crate) mod tests {
         memory.carry(&scene, &edges(), &flat(&scene), &mut apart);
         memory.set_drawn(apart.iter().map(|p| p.id));
         assert_eq!(head_after(traced(0), &mut memory), (0.0, 5));
+    }
+
+    #[test]
+    fn an_end_that_moved_onto_other_edges_holds_where_its_path_passes_the_old_end() {
+        let scene = scene();
+        // Global id, and whether run from its end 1, of the edge run from vertex a to b.
+        let edge = |a: u32, b: u32| {
+            let graph = scene.objects[0].mesh.edges().edges();
+            let local = graph.iter().position(|e| e.v == [a, b] || e.v == [b, a]);
+            let local = local.unwrap();
+            (local as u32 + 1, graph[local].v[0] != a)
+        };
+        let along = |pairs: &[(u32, u32)], points: &[(f32, f32)]| Polyline {
+            object: 0,
+            points: points.iter().map(|&(x, y)| Vec2::new(x, y)).collect(),
+            edges: pairs.iter().map(|&(a, b)| edge(a, b).0).collect(),
+            edge_spans: (0..pairs.len() as u32).map(|k| [k, k + 1]).collect(),
+            edge_reversed: pairs.iter().map(|&(a, b)| edge(a, b).1).collect(),
+            ..Polyline::default()
+        };
+        let mut memory = ChainMemory::default();
+        let mut first = vec![along(
+            &[(0, 1), (1, 2), (2, 3)],
+            &[(0., 0.), (10., 0.), (20., 0.), (30., 0.)],
+        )];
+        memory.carry(&scene, &edges(), &flat(&scene), &mut first);
+        memory.set_drawn([first[0].id]);
+        // Now the path leaves the edge it ended on (2–3) for 2–8–3, through the old end at
+        // x = 30, and on along 3–4: the end comes out from x = 30 a step a frame.
+        let mut second = vec![along(
+            &[(0, 1), (1, 2), (2, 8), (8, 3), (3, 4)],
+            &[
+                (0., 0.),
+                (10., 0.),
+                (20., 0.),
+                (25., 10.),
+                (30., 0.),
+                (40., 0.),
+            ],
+        )];
+        memory.carry(&scene, &edges(), &flat(&scene), &mut second);
+        assert_eq!(second[0].id, first[0].id);
+        assert_eq!(
+            *second[0].points.last().unwrap(),
+            Vec2::new(30.0 + END_STEP_PX, 0.0)
+        );
     }
 
     #[test]
