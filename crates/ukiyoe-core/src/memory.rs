@@ -586,14 +586,14 @@ fn hold_growth(
         .find(|&j| (growth.was_end)(p.edges[j], p.edge_reversed[j]));
     // Where the end was, and the points of the path it may be found on: along the edge it
     // ended on, or, where that edge is in no longer (the end moved onto other edges, as a
-    // silhouette does when it passes from one edge to the next), the path's last
-    // GROWTH_SNAP_PX through the old end itself.
-    let (before, points, first_new) = match ended_on {
+    // silhouette does when it passes from one edge to the next), the old end itself anywhere
+    // on the path (growth past GROWTH_SNAP_PX is taken as traced below).
+    let (before, points) = match ended_on {
         Some(j) => {
             let [from, to] = p.edge_spans[j].map(|i| i as usize);
-            (ab[0].lerp(ab[1], held), from + 1..=to, j + 1)
+            (ab[0].lerp(ab[1], held), from + 1..=to)
         }
-        None => (old_end, 1..=p.points.len().saturating_sub(1), 0),
+        None => (old_end, 1..=p.points.len().saturating_sub(1)),
     };
     let mut arc = 0.0;
     let mut best = (f32::INFINITY, 0.0, 0);
@@ -616,7 +616,7 @@ fn hold_growth(
     }
     // Off its old edge, only a path through the old end itself holds it there.
     let beyond = match ended_on {
-        Some(_) => first_new,
+        Some(j) => j + 1,
         None if best.0 <= END_HOLD_PX * END_HOLD_PX => p
             .edge_spans
             .iter()
@@ -798,7 +798,7 @@ fn carried_brush(
             let (_, k) = previous
                 .places_of(local(e))
                 .find(|&(chain, _)| chain == c)?;
-            still &= old.reversed[k] == reversed && a == old.arc_px[k];
+            still &= a == old.arc_px[k];
             (old.reversed[k] == reversed).then(|| (a, was(k)))
         })
         .filter(|(a, b)| a.is_finite() && b.is_finite())
