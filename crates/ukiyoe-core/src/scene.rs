@@ -131,6 +131,13 @@ impl Scene {
         ))
     }
 
+    /// A light at `position` at full strength at the centre of the visible objects (the
+    /// origin when none is visible): what a light given no strength gets.
+    pub fn light_at_full_strength(&self, position: Vec3) -> Light {
+        let centre = self.bounding_sphere().map_or(Vec3::ZERO, |(c, _)| c);
+        Light::full_strength_at(position, centre)
+    }
+
     /// A sphere holding every visible object, for framing; `None` for an empty scene.
     pub fn bounding_sphere(&self) -> Option<(Vec3, f32)> {
         let visible: Vec<&Object> = self.objects.iter().filter(|o| o.visible).collect();
@@ -174,5 +181,8 @@ mod tests {
         assert!((offset - DEFAULT_LIGHT_OFFSET * radius).length() < 1e-5);
         assert!(offset.x < 0.0 && offset.y > 0.0 && offset.z > 0.0);
         assert!((light.strength - offset.length_squared()).abs() < 1e-4);
+        // A light given no strength gets full strength at the same centre.
+        let given = scene.light_at_full_strength(light.position);
+        assert_eq!(given.strength, light.position.distance_squared(centre));
     }
 }

@@ -2,7 +2,7 @@
 //! attribute name, small dicts read by key, numpy arrays) and the core's types. No rendering
 //! logic lives here.
 
-use glam::{Mat4, Vec2, Vec3};
+use glam::{Mat4, Vec2};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use ukiyoe_core::camera::{Camera, Projection};
@@ -473,18 +473,13 @@ impl SceneDesc<'_> {
             objects,
             lights: Vec::with_capacity(self.lights.len()),
         };
-        let mut centre = None;
         for (position, strength) in self.lights {
             let position = position.into();
-            scene.lights.push(match strength {
+            let light = match strength {
                 Some(strength) => Light { position, strength },
-                None => {
-                    let centre = *centre.get_or_insert_with(|| {
-                        scene.bounding_sphere().map_or(Vec3::ZERO, |(c, _)| c)
-                    });
-                    Light::full_strength_at(position, centre)
-                }
-            });
+                None => scene.light_at_full_strength(position),
+            };
+            scene.lights.push(light);
         }
         scene
     }
