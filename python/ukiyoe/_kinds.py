@@ -6,3 +6,6 @@ and the SVG lists their layers."""
 
 _KIND_FLAGS = {"boundary": 1, "crease": 2, "silhouette": 4}
 """Each kind's bit in the edge kind flags (as ``ObjectEdges.kinds`` has them)."""
+
+_KIND_OF_FLAG = {flag: kind for kind, flag in _KIND_FLAGS.items()}
+"""Each kind by its bit."""

@@ -9,7 +9,7 @@ import numpy as np
 
 from . import _ukiyoe
 from ._checks import _count, _flag, _number
-from ._kinds import _KIND_FLAGS
+from ._kinds import _KIND_OF_FLAG
 from .camera import Camera
 from .errors import _type_error
 from .frame import Frame, Stroke
@@ -273,10 +273,6 @@ def strokes_from(scene: Scene, polylines: list[NativePolyline]) -> tuple[Stroke,
             )
         )
     return tuple(strokes)
-
-
-_KIND_OF_FLAG = {flag: kind for kind, flag in _KIND_FLAGS.items()}
-"""Each kind by its flag."""
 
 
 def _kinds_apart(lines: LineStyle) -> bool:
