@@ -48,6 +48,19 @@ def oracle_modules():  # type: ignore[no-untyped-def]
     return oracle, score
 
 
+def oracle_camera(cam: dict) -> ue.Camera:  # type: ignore[type-arg]
+    """The renderer's camera for one of the oracle's (``oracle.camera``)."""
+    oracle, _ = oracle_modules()
+    return ue.Camera.look_at(
+        cam["eye"],
+        cam["centre"],
+        (0, 1, 0),
+        fov_y_deg=oracle.FOV_Y_DEG,
+        near=cam["near"],
+        far=cam["far"],
+    )
+
+
 def hidden_score(path: str | None, azimuth: float, mesh: ue.Mesh | None = None) -> HiddenScore:
     """Scores one fresh frame of the model at ``path`` (or ``mesh``) from the oracle's camera."""
     from scipy import ndimage
@@ -60,20 +73,12 @@ def hidden_score(path: str | None, azimuth: float, mesh: ue.Mesh | None = None) 
         )
         for hidden in (False, True)
     }
-    cam = truth[True]["camera"]
     scene = ue.Scene()
     scene.add_mesh(
         mesh if mesh is not None else path,
         lines=ue.LineStyle(crease_angle_deg=CREASE_DEG, hidden_lines=True),
     )
-    camera = ue.Camera.look_at(
-        cam["eye"],
-        cam["centre"],
-        (0, 1, 0),
-        fov_y_deg=oracle.FOV_Y_DEG,
-        near=cam["near"],
-        far=cam["far"],
-    )
+    camera = oracle_camera(truth[True]["camera"])
     frame = ue.Renderer(width, height).render_frame(scene, camera)
     hidden = [s.points for s in frame.strokes if not s.visible]
     visible = [s.points for s in frame.strokes if s.visible]
