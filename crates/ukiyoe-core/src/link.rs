@@ -173,8 +173,9 @@ pub struct LinkObject<'a> {
 ///
 /// - With `previous` chains, each of them is first linked again, in order, from its first
 ///   edge that is still linkable: from each edge, the link to its previous neighbour is made
-///   again while it is allowed (see `Linker::replayed`), and the edges of previous chains are
-///   left to their own chains by every search.
+///   again while it is allowed (see `Linker::replayed`; across a neighbour lost from the id
+///   image, to the next edge of the chain that is there), and the edges of previous chains
+///   are left to their own chains by every search.
 /// - Then polylines are started from unused visible ids in ascending order; every edge is
 ///   linked at most once, and every traced segment lands in exactly one polyline.
 /// - From a segment connected to an end vertex, the search walks the object's edge graph
@@ -234,6 +235,9 @@ pub fn link(
 /// made again: views that turn slowly move projected angles a little each frame, and a link
 /// near the limit would otherwise break and mend from frame to frame.
 const REPLAY_ANGLE_MARGIN_RAD: f32 = 10.0 * std::f32::consts::PI / 180.0;
+
+/// How many lost edges of a previous chain a replayed link may step over.
+const MAX_REPLAY_SKIPS: usize = 2;
 
 /// Consecutive points closer than this (pixels) are one point.
 const SAME_POINT_PX: f32 = 1e-4;
@@ -654,8 +658,10 @@ impl<'a> Linker<'a> {
     }
 
     /// The link the previous frame made from local `edge` at its end `vertex`, if it is still
-    /// allowed: its next edge is linkable, its end the chain met is within `max_skip_px` of
-    /// the chain's end when the link stepped over edges, and the two edges' own directions
+    /// allowed: its next edge is linkable (or, past up to [`MAX_REPLAY_SKIPS`] of the chain's
+    /// edges that are gone from the id image and in no polyline, the first one that is), its
+    /// end the chain met is within `max_skip_px` of the chain's end when the link stepped over
+    /// edges, and the two edges' own directions
     /// turn by less than the maximum angle plus [`REPLAY_ANGLE_MARGIN_RAD`] (edges shorter
     /// than a pixel have no direction). Both edges' own
     /// directions, not the direction carried along the chain, so a chain replays alike in
@@ -664,11 +670,26 @@ impl<'a> Linker<'a> {
         let o = self.objects[object];
         let previous = o.previous?;
         let edges = o.graph.edges();
-        let (next, n) = previous.neighbour_at(edge, edges.get(edge as usize)?.v, vertex)?;
-        if !o.important.contains(next) {
-            return None;
-        }
-        let t = self.linkable(o.id_offset.checked_add(next + 1)?)?;
+        let (mut next, mut n) = previous.neighbour_at(edge, edges.get(edge as usize)?.v, vertex)?;
+        // Lost edges are stepped over as a search steps over them (and not counted against
+        // the depth, as sub-pixel ones are not): an edge a pixel long that drops out of the id
+        // image between two drawn ones does not cut the chain, nor hand its end to another.
+        let mut skipped = 0;
+        let t = loop {
+            if !o.important.contains(next) {
+                return None;
+            }
+            let id = o.id_offset.checked_add(next + 1)?;
+            if let Some(t) = self.linkable(id) {
+                break t;
+            }
+            if skipped == MAX_REPLAY_SKIPS || self.is_used(id) || self.visible.contains(id) {
+                return None;
+            }
+            skipped += 1;
+            let v = edges.get(next as usize)?.v;
+            (next, n) = previous.neighbour_at(next, v, v[1 - n])?;
+        };
         let this = self.traced.get(o.id_offset + edge + 1)?.edge;
         let end = chain.end()?;
         let v = edges.get(next as usize)?.v;
@@ -1414,6 +1435,53 @@ mod tests {
                 (0, vec![A[2], A[3]], vec![e2]),
             ]
         );
+    }
+
+    /// Three edges in a line east, 0–1, 1–2 (ending at `x2`) and 2–3, painted but for the
+    /// middle one unless `middle`.
+    fn three_in_line(x2: f32, middle: bool) -> Scenario {
+        let mut s = Scenario::new();
+        s.add(
+            &[
+                [2.5, 4.5],
+                [12.5, 4.5],
+                [x2, 4.5],
+                [x2 + 10.0, 4.5],
+                [12.5, 14.5],
+            ],
+            &[[0, 1, 4], [1, 2, 4], [2, 3, 4]],
+            &[(0, 1), (1, 2), (2, 3)],
+        );
+        s.paint(0, 0, 1);
+        if middle {
+            s.paint(0, 1, 2);
+        }
+        s.paint(0, 2, 3);
+        s
+    }
+
+    #[test]
+    fn a_chain_replays_past_a_short_edge_lost_between_two_drawn_ones() {
+        // Depth 1: a fresh linker cannot reach 2–3 across the lost 1–2; the chain that ran
+        // through it last frame steps over it while the gap is within the skip.
+        let before = three_in_line(14.5, true).link(params(1, 30.0));
+        assert_eq!(before.len(), 1, "{before:?}");
+        let lost = three_in_line(14.5, false);
+        assert_eq!(lost.link(params(1, 30.0)).len(), 2);
+        let (e0, e2) = (lost.global(0, 0, 1), lost.global(0, 2, 3));
+        assert_eq!(
+            paths(&lost.link_after(params(1, 30.0), &before)),
+            vec![(
+                0,
+                vec![pt(2.5, 4.5), pt(12.5, 4.5), pt(14.5, 4.5), pt(24.5, 4.5)],
+                vec![e0, e2]
+            )]
+        );
+        // A lost edge longer than the skip (8 px against 4) is a gap the chain must not cross.
+        let before = three_in_line(20.5, true).link(params(1, 30.0));
+        assert_eq!(before.len(), 1, "{before:?}");
+        let long = three_in_line(20.5, false);
+        assert_eq!(long.link_after(params(1, 30.0), &before).len(), 2);
     }
 
     /// A right-angle turn at vertex 1, then straight on east from vertex 2.
