@@ -9,18 +9,18 @@
 #[path = "../benches/models/mod.rs"]
 #[allow(dead_code)]
 mod models;
+mod orbit;
 #[path = "../benches/raster/mod.rs"]
 mod raster;
 
 use std::collections::{BTreeMap, HashMap, HashSet};
 
 use glam::Vec2;
-use models::{framed, grid, load, orbit_camera};
-use ukiyoe_core::frame::Timings;
-use ukiyoe_core::lines::{analyse, scene_important_edges};
+use orbit::OrbitArgs;
+use ukiyoe_core::lines::{max_edge_id, scene_important_edges};
 use ukiyoe_core::link::Polyline;
 use ukiyoe_core::memory::ChainMemory;
-use ukiyoe_core::scan::IdImage;
+use ukiyoe_core::scan::{scan, VisibleEdges};
 
 /// The coherence bench's tolerance for an end that stayed.
 const MOVED_PX: f32 = 3.0;
@@ -32,7 +32,7 @@ fn cause(
     head: bool,
     old: &HashMap<u64, &Polyline>,
     old_edges: &HashSet<u32>,
-    visible: &HashSet<u32>,
+    visible: &VisibleEdges,
     drawn: &HashMap<u32, u64>,
 ) -> &'static str {
     let end_edge = |p: &Polyline| {
@@ -59,7 +59,7 @@ fn cause(
             .find(|n| !stroke.edges.contains(n));
         return match beyond {
             None => "split off, at the old stroke's end",
-            Some(n) if !visible.contains(n) => "split off, the old link's edge hidden now",
+            Some(&n) if !visible.contains(n) => "split off, the old link's edge hidden now",
             Some(n) => match drawn.get(n) {
                 Some(&id) if id == s.id => "split off, the old link's edge in the old stroke",
                 Some(_) => "split off, the old link's edge in another stroke",
@@ -77,7 +77,7 @@ fn cause(
     let next = if head { k.checked_sub(1) } else { Some(k + 1) };
     match next.and_then(|k| before.edges.get(k)) {
         None => "shrunk (end edge now run the other way)",
-        Some(n) if !visible.contains(n) => "shrunk, its next edge hidden now",
+        Some(&n) if !visible.contains(n) => "shrunk, its next edge hidden now",
         Some(n) => match drawn.get(n) {
             Some(&id) if id == stroke.id => "shrunk, its next edge elsewhere in the stroke",
             Some(_) => "shrunk, its next edge in another stroke",
@@ -86,57 +86,27 @@ fn cause(
     }
 }
 
-fn visible_ids(ids: &IdImage) -> HashSet<u32> {
-    let grid = ids.grid();
-    (0..grid.height as i32)
-        .flat_map(|y| (0..grid.width as i32).map(move |x| ids.get(x, y)))
-        .filter(|&id| id != 0)
-        .collect()
-}
-
 fn path_ends(p: &Polyline) -> [Vec2; 2] {
     [p.points[0], p.points[p.points.len() - 1]]
 }
 
 fn main() {
-    let mut args = std::env::args().skip(1);
-    let name = args.next().unwrap_or_else(|| "trumpet".into());
-    let frames: usize = args
-        .next()
-        .map_or(36, |a| a.parse().expect("a frame count"));
-    let step: f32 = args
-        .next()
-        .map_or(0.25, |a| a.parse().expect("a step in degrees"));
-    let output = grid(1280, 720);
-    let Some(mesh) = load(&name) else {
-        eprintln!("no shared model {name}");
-        std::process::exit(1);
-    };
-    let (scene, _) = framed(mesh, output);
+    let orbit = OrbitArgs::parse(std::env::args().skip(1));
+    let (scene, output) = (&orbit.scene, orbit.output);
     let mut memory = ChainMemory::default();
     let mut before: Option<Vec<Polyline>> = None;
     let mut causes: BTreeMap<&str, u32> = BTreeMap::new();
     let mut ends = 0u32;
-    for i in 0..frames {
-        let camera = orbit_camera(&scene, 30.0 + i as f32 * step, output);
-        let edges = scene_important_edges(&scene, &camera).expect("valid scene");
-        let ids = raster::reference_image(&scene, &camera, &edges, output);
-        let strokes = analyse(
-            &scene,
-            &camera,
-            &edges,
-            &ids,
-            output,
-            Some(&mut memory),
-            &mut Timings::default(),
-        )
-        .expect("valid frame")
-        .polylines;
+    for i in 0..orbit.frames {
+        let camera = orbit.camera(i);
+        let edges = scene_important_edges(scene, &camera).expect("valid scene");
+        let ids = raster::reference_image(scene, &camera, &edges, output);
+        let strokes = orbit.strokes(&camera, &edges, &ids, &mut memory);
         if let Some(old) = &before {
             let old_ends: Vec<Vec2> = old.iter().flat_map(path_ends).collect();
             let old_by_id: HashMap<u64, &Polyline> = old.iter().map(|p| (p.id, p)).collect();
             let old_edges: HashSet<u32> = old.iter().flat_map(|p| p.edges.clone()).collect();
-            let visible = visible_ids(&ids);
+            let visible = scan(&ids, max_edge_id(scene));
             let drawn: HashMap<u32, u64> = strokes
                 .iter()
                 .flat_map(|p| p.edges.iter().map(move |&e| (e, p.id)))
@@ -155,7 +125,9 @@ fn main() {
     }
     let moved: u32 = causes.values().sum();
     println!(
-        "{name}, {step} deg orbit: {moved} of {ends} stroke ends moved > {MOVED_PX} px ({:.2} %)",
+        "{}, {} deg orbit: {moved} of {ends} stroke ends moved > {MOVED_PX} px ({:.2} %)",
+        orbit.name,
+        orbit.step_deg,
         100.0 * moved as f64 / ends.max(1) as f64
     );
     for (c, n) in &causes {
