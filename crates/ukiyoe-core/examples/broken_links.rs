@@ -6,9 +6,6 @@
 //! ```text
 //! cargo run --release -p ukiyoe-core --example broken_links -- [MODEL] [FRAMES] [STEP_DEG] [--gpu]
 //! ```
-//!
-//! Reference images come from the benches' CPU rasteriser, or with `--gpu` from the renderer's
-//! own reference pass (lavapipe where there is no GPU), as `ukiyoe bench --coherence` uses.
 
 #[path = "../benches/models/mod.rs"]
 #[allow(dead_code)]
@@ -22,12 +19,10 @@ use std::collections::{BTreeMap, HashMap, HashSet};
 use glam::Vec2;
 use orbit::OrbitArgs;
 use ukiyoe_core::camera::Projector;
-use ukiyoe_core::frame::RenderOptions;
-use ukiyoe_core::lines::{max_edge_id, scene_important_edges};
+use ukiyoe_core::lines::max_edge_id;
 use ukiyoe_core::link::{max_skip_px, Polyline};
 use ukiyoe_core::memory::ChainMemory;
 use ukiyoe_core::params::LineParams;
-use ukiyoe_core::render::Renderer;
 use ukiyoe_core::scan::scan;
 
 /// Where an edge is in this frame's strokes: (stroke, position).
@@ -67,31 +62,21 @@ fn places(strokes: &[Polyline]) -> Places {
 }
 
 fn main() {
-    let gpu = std::env::args().any(|a| a == "--gpu");
-    let orbit = OrbitArgs::parse(std::env::args().skip(1).filter(|a| a != "--gpu"));
-    let (scene, output) = (&orbit.scene, orbit.output);
+    let mut orbit = OrbitArgs::parse(std::env::args().skip(1));
     let defaults = LineParams::default();
     let skip = max_skip_px(defaults.search_width_px, defaults.max_misses);
-    let mut renderer = gpu.then(|| Renderer::new(RenderOptions::default()).expect("a GPU"));
     let mut memory = ChainMemory::default();
     let mut before: Option<Vec<Polyline>> = None;
     let mut causes: BTreeMap<String, u32> = BTreeMap::new();
     let (mut total, mut lost) = (0u32, 0u32);
     for i in 0..orbit.frames {
-        let camera = orbit.camera(i);
-        let edges = scene_important_edges(scene, &camera).expect("valid scene");
-        let ids = match &mut renderer {
-            Some(r) => r
-                .reference_image(scene, &camera)
-                .expect("a reference image"),
-            None => raster::reference_image(scene, &camera, &edges, output),
-        };
+        let (camera, edges, ids) = orbit.frame(i);
         let strokes = orbit.strokes(&camera, &edges, &ids, &mut memory);
         if let Some(old) = &before {
-            let object = &scene.objects[0];
+            let object = &orbit.scene.objects[0];
             let graph = object.mesh.edges().edges();
             let offset = edges[0].id_offset;
-            let projector = Projector::new(&camera, object.transform, output);
+            let projector = Projector::new(&camera, object.transform, orbit.output);
             let pixel = |v: u32| {
                 projector
                     .project_point(object.mesh.positions()[v as usize])
@@ -101,7 +86,7 @@ fn main() {
                 let v = graph[(id - offset - 1) as usize].v;
                 Some(pixel(v[0])?.distance(pixel(v[1])?))
             };
-            let visible = scan(&ids, max_edge_id(scene));
+            let visible = scan(&ids, max_edge_id(&orbit.scene));
             let (now, then) = (places(&strokes), places(old));
             let kept: HashSet<(u32, u32)> = links(&strokes, &then)
                 .into_iter()

@@ -1,9 +1,10 @@
 //! Where the stroke ends that move come from: an orbit of one shared model at 720p (reference
-//! images from the benches' CPU rasteriser) analysed with chain memory, each end that moved
-//! more than 3 px against the frame before sorted by what happened to its stroke:
+//! images from the benches' CPU rasteriser, or with `--gpu` the renderer's: see `orbit`)
+//! analysed with chain memory, each end that moved more than 3 px against the frame before
+//! sorted by what happened to its stroke:
 //!
 //! ```text
-//! cargo run --release -p ukiyoe-core --example moved_ends -- [MODEL] [FRAMES] [STEP_DEG]
+//! cargo run --release -p ukiyoe-core --example moved_ends -- [MODEL] [FRAMES] [STEP_DEG] [--gpu]
 //! ```
 
 #[path = "../benches/models/mod.rs"]
@@ -17,7 +18,7 @@ use std::collections::{BTreeMap, HashMap, HashSet};
 
 use glam::Vec2;
 use orbit::OrbitArgs;
-use ukiyoe_core::lines::{max_edge_id, scene_important_edges};
+use ukiyoe_core::lines::max_edge_id;
 use ukiyoe_core::link::Polyline;
 use ukiyoe_core::memory::ChainMemory;
 use ukiyoe_core::scan::{scan, VisibleEdges};
@@ -91,22 +92,19 @@ fn path_ends(p: &Polyline) -> [Vec2; 2] {
 }
 
 fn main() {
-    let orbit = OrbitArgs::parse(std::env::args().skip(1));
-    let (scene, output) = (&orbit.scene, orbit.output);
+    let mut orbit = OrbitArgs::parse(std::env::args().skip(1));
     let mut memory = ChainMemory::default();
     let mut before: Option<Vec<Polyline>> = None;
     let mut causes: BTreeMap<&str, u32> = BTreeMap::new();
     let mut ends = 0u32;
     for i in 0..orbit.frames {
-        let camera = orbit.camera(i);
-        let edges = scene_important_edges(scene, &camera).expect("valid scene");
-        let ids = raster::reference_image(scene, &camera, &edges, output);
+        let (camera, edges, ids) = orbit.frame(i);
         let strokes = orbit.strokes(&camera, &edges, &ids, &mut memory);
         if let Some(old) = &before {
             let old_ends: Vec<Vec2> = old.iter().flat_map(path_ends).collect();
             let old_by_id: HashMap<u64, &Polyline> = old.iter().map(|p| (p.id, p)).collect();
             let old_edges: HashSet<u32> = old.iter().flat_map(|p| p.edges.clone()).collect();
-            let visible = scan(&ids, max_edge_id(scene));
+            let visible = scan(&ids, max_edge_id(&orbit.scene));
             let drawn: HashMap<u32, u64> = strokes
                 .iter()
                 .flat_map(|p| p.edges.iter().map(move |&e| (e, p.id)))
