@@ -27,13 +27,15 @@ use ukiyoe_core::scan::{scan, VisibleEdges};
 const MOVED_PX: f32 = 3.0;
 
 /// Why an end of `stroke` (its head or tail) moved, given the strokes of the frame before
-/// (`old`, by id), their edges, and this frame's visible ids and drawn edges (by stroke id).
+/// (`old`, by id), their edges, and this frame's visible ids, important edges (by global id) and
+/// drawn edges (by stroke id).
 fn cause(
     stroke: &Polyline,
     head: bool,
     old: &HashMap<u64, &Polyline>,
     old_edges: &HashSet<u32>,
     visible: &VisibleEdges,
+    important: &dyn Fn(u32) -> bool,
     drawn: &HashMap<u32, u64>,
 ) -> &'static str {
     let end_edge = |p: &Polyline| {
@@ -60,6 +62,9 @@ fn cause(
             .find(|n| !stroke.edges.contains(n));
         return match beyond {
             None => "split off, at the old stroke's end",
+            Some(&n) if !visible.contains(n) && !important(n) => {
+                "split off, the old link's edge no longer a feature edge"
+            }
             Some(&n) if !visible.contains(n) => "split off, the old link's edge hidden now",
             Some(n) => match drawn.get(n) {
                 Some(&id) if id == s.id => "split off, the old link's edge in the old stroke",
@@ -78,6 +83,9 @@ fn cause(
     let next = if head { k.checked_sub(1) } else { Some(k + 1) };
     match next.and_then(|k| before.edges.get(k)) {
         None => "shrunk (end edge now run the other way)",
+        Some(&n) if !visible.contains(n) && !important(n) => {
+            "shrunk, its next edge no longer a feature edge"
+        }
         Some(&n) if !visible.contains(n) => "shrunk, its next edge hidden now",
         Some(n) => match drawn.get(n) {
             Some(&id) if id == stroke.id => "shrunk, its next edge elsewhere in the stroke",
@@ -105,6 +113,11 @@ fn main() {
             let old_by_id: HashMap<u64, &Polyline> = old.iter().map(|p| (p.id, p)).collect();
             let old_edges: HashSet<u32> = old.iter().flat_map(|p| p.edges.clone()).collect();
             let visible = scan(&ids, max_edge_id(&orbit.scene));
+            let important = |id: u32| {
+                let e = &edges[0];
+                id.checked_sub(e.id_offset + 1)
+                    .is_some_and(|local| e.important.contains(local))
+            };
             let drawn: HashMap<u32, u64> = strokes
                 .iter()
                 .flat_map(|p| p.edges.iter().map(move |&e| (e, p.id)))
@@ -113,7 +126,9 @@ fn main() {
                 for (end, head) in path_ends(p).into_iter().zip([true, false]) {
                     ends += 1;
                     if old_ends.iter().all(|q| q.distance(end) > MOVED_PX) {
-                        let c = cause(p, head, &old_by_id, &old_edges, &visible, &drawn);
+                        let c = cause(
+                            p, head, &old_by_id, &old_edges, &visible, &important, &drawn,
+                        );
                         *causes.entry(c).or_default() += 1;
                     }
                 }
