@@ -82,6 +82,20 @@ pub struct Scene {
 }
 
 impl Scene {
+    /// Whether `other` draws exactly what this scene draws: the same meshes (by id), placements,
+    /// styles and lights.
+    pub fn same_as(&self, other: &Scene) -> bool {
+        self.lights == other.lights
+            && self.objects.len() == other.objects.len()
+            && self.objects.iter().zip(&other.objects).all(|(a, b)| {
+                a.mesh.id() == b.mesh.id()
+                    && a.transform == b.transform
+                    && a.colour == b.colour
+                    && a.lines == b.lines
+                    && a.visible == b.visible
+            })
+    }
+
     /// Checks every object and light, naming the first bad one.
     pub fn validate(&self) -> Result<()> {
         if self.lights.len() > MAX_LIGHTS {

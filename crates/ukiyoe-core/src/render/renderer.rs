@@ -54,6 +54,33 @@ struct DrawTarget<'a> {
     readback: bool,
 }
 
+/// The finished print into the offscreen target `view`, copied for readback.
+fn print(view: &wgpu::TextureView) -> DrawTarget<'_> {
+    DrawTarget {
+        view,
+        format: OUTPUT_FORMAT,
+        debug: DebugView::Print,
+        readback: true,
+    }
+}
+
+/// A frame whose important edges are found and whose colour and reference passes are
+/// submitted: what its analysis waits for.
+#[derive(Debug)]
+struct Submitted {
+    edges: Vec<ObjectEdges>,
+    reference: wgpu::SubmissionIndex,
+}
+
+/// A frame submitted ahead of the one being finished, into the spare targets.
+#[derive(Debug)]
+struct Ahead {
+    scene: Scene,
+    camera: Camera,
+    submitted: Submitted,
+    timings: Timings,
+}
+
 /// Renders scenes as ukiyo-e prints. Long-lived: pipelines, textures and mesh buffers are made
 /// once and reused by every frame.
 #[derive(Debug)]
@@ -70,6 +97,10 @@ pub struct Renderer {
     plain: PlainPass,
     debug_ids: DebugIdsPass,
     output: Option<OutputTargets>,
+    /// The offscreen targets of the frame submitted ahead (see [`Renderer::render_frame_ahead`]).
+    spare_output: Option<OutputTargets>,
+    /// The frame whose colour and reference passes were submitted ahead, if any.
+    ahead: Option<Ahead>,
     sheet: PaperSheet,
     /// This frame's visible objects, nearest first.
     order: Vec<usize>,
@@ -147,6 +178,8 @@ impl Renderer {
                 bindings,
                 meshes: MeshCache::default(),
                 output: None,
+                spare_output: None,
+                ahead: None,
                 sheet: PaperSheet::default(),
                 order: Vec::new(),
                 output_readback: Readback::default(),
@@ -177,6 +210,7 @@ impl Renderer {
             self.chains.clear();
         }
         self.options = options;
+        self.ahead = None;
         Ok(())
     }
 
@@ -311,12 +345,6 @@ impl Renderer {
 
     /// The whole print into `target`: important edges, uploads, the paper and colour blocks
     /// with the reference pass, the analysis of its ids, the strokes.
-    ///
-    /// Where the colour pass can draw the reference pass's biased depth (reference scale 1,
-    /// the print itself), it goes first and the edges are tested against that: the meshes
-    /// are rasterised once. Otherwise the reference pass draws its own depth first, and the colour
-    /// pass is submitted before the ids are read back, so that the driver draws the colour
-    /// blocks while the CPU analyses them.
     fn draw_print(
         &mut self,
         scene: &Scene,
@@ -324,43 +352,78 @@ impl Renderer {
         target: DrawTarget<'_>,
         timings: &mut Timings,
     ) -> Result<(IdImage, lines::LineArt)> {
+        let submitted = self.submit_frame(scene, camera, target, timings)?;
+        let ids = self.wait_for_ids(&submitted, timings)?;
+        self.finish_print(scene, camera, &submitted.edges, &ids, target, timings)
+            .map(|art| (ids, art))
+    }
+
+    /// A print's first half: its important edges, uploads, and the paper and colour blocks
+    /// with the reference pass submitted (not waited for).
+    ///
+    /// Where the colour pass can draw the reference pass's biased depth (reference scale 1,
+    /// the print itself), it goes first and the edges are tested against that: the meshes
+    /// are rasterised once. Otherwise the reference pass draws its own depth first and the
+    /// colour pass follows it, so that the driver draws the colour blocks while the CPU
+    /// analyses the ids.
+    fn submit_frame(
+        &mut self,
+        scene: &Scene,
+        camera: &Camera,
+        target: DrawTarget<'_>,
+        timings: &mut Timings,
+    ) -> Result<Submitted> {
         let start = Instant::now();
         let edges = lines::scene_important_edges(scene, camera)?;
         timings.important_edges = ms_since(start);
         self.upload_scene(scene, camera)?;
         let one_rasterisation =
             target.debug == DebugView::Print && colour_pass_draws_depth(&self.options);
-        if one_rasterisation {
-            let start = Instant::now();
+        let start = Instant::now();
+        let reference = if one_rasterisation {
             let colour = self.encode_colour(scene, target, true)?;
             timings.colour = ms_since(start);
             // The colour blocks are drawn in the reference stage's wait.
             let start = Instant::now();
             let reference = self.submit_reference(scene, &edges, Some(colour));
-            self.context.wait_for(reference)?;
             timings.reference = ms_since(start);
+            reference
         } else {
-            let start = Instant::now();
             let reference = self.submit_reference(scene, &edges, None);
             timings.reference = ms_since(start);
             let start = Instant::now();
             let colour = self.encode_colour(scene, target, false)?;
-            timings.colour = ms_since(start);
-            let start = Instant::now();
-            // Only the reference: the CPU driver would wait for it before drawing the colour
-            // blocks anyway, and the stage timings stay apart.
-            self.context.wait_for(reference)?;
-            timings.reference += ms_since(start);
-            let start = Instant::now();
             self.context.queue().submit([colour]);
-            timings.colour += ms_since(start);
-        }
-        let ids = self.read_reference(timings)?;
+            timings.colour = ms_since(start);
+            reference
+        };
+        Ok(Submitted { edges, reference })
+    }
+
+    /// Waits for a submitted frame's reference pass and reads its id image back.
+    fn wait_for_ids(&mut self, submitted: &Submitted, timings: &mut Timings) -> Result<IdImage> {
+        let start = Instant::now();
+        // Only the reference: the colour pass after it (two rasterisations) may still run.
+        self.context.wait_for(submitted.reference.clone())?;
+        timings.reference += ms_since(start);
+        self.read_reference(timings)
+    }
+
+    /// A print's second half: the analysis of its ids and the strokes over its colour blocks.
+    fn finish_print(
+        &mut self,
+        scene: &Scene,
+        camera: &Camera,
+        edges: &[ObjectEdges],
+        ids: &IdImage,
+        target: DrawTarget<'_>,
+        timings: &mut Timings,
+    ) -> Result<lines::LineArt> {
         let output = self.output_grid();
         let memory = self.coherent.then_some(&mut self.chains);
-        let art = lines::analyse(scene, camera, &edges, &ids, output, memory, timings)?;
+        let art = lines::analyse(scene, camera, edges, ids, output, memory, timings)?;
         self.draw_strokes(scene, &art.strips, target, timings)?;
-        Ok((ids, art))
+        Ok(art)
     }
 
     /// Records the paper and colour blocks (or the debug view) into `target`, and with them
@@ -500,19 +563,75 @@ impl Renderer {
         camera: &Camera,
         keep_ids: bool,
     ) -> Result<Frame> {
+        self.render_frame_ahead(scene, camera, None, keep_ids)
+    }
+
+    /// [`Renderer::render_frame`] for one frame of a sequence whose next frame is known
+    /// (`next`, a scene and camera): the next frame's paper, colour blocks and reference pass
+    /// are submitted before this frame's analysis, so that the GPU draws them while the CPU
+    /// analyses this one, and the next call, if it asks for that frame, finds them drawn. The
+    /// frames and strokes are exactly those of `render_frame` one after another; a call for any
+    /// other frame, or any other drawing in between, drops the frame submitted ahead.
+    ///
+    /// The stage timings of a frame drawn ahead count from its submission; its `total` is the
+    /// time of the call that finished it.
+    pub fn render_frame_ahead(
+        &mut self,
+        scene: &Scene,
+        camera: &Camera,
+        next: Option<(&Scene, &Camera)>,
+        keep_ids: bool,
+    ) -> Result<Frame> {
         let context = Arc::clone(&self.context);
         context.capture(|| {
             let total = Instant::now();
-            let mut timings = Timings::default();
-            let output = OutputTargets::ensure(&mut self.output, context.device(), &self.options);
-            let view = output.colour_view.clone();
-            let target = DrawTarget {
-                view: &view,
-                format: OUTPUT_FORMAT,
-                debug: DebugView::Print,
-                readback: true,
+            let ahead = self
+                .ahead
+                .take()
+                .filter(|a| a.camera == *camera && a.scene.same_as(scene));
+            // The uniforms last uploaded are another frame's where this one was drawn ahead or
+            // the next one is submitted now; the strokes read this frame's.
+            let reupload = ahead.is_some() || next.is_some();
+            let (submitted, mut timings) = match ahead {
+                Some(a) => {
+                    // Its colour blocks are in the spare targets.
+                    std::mem::swap(&mut self.output, &mut self.spare_output);
+                    (a.submitted, a.timings)
+                }
+                None => {
+                    let mut timings = Timings::default();
+                    let view = self.output_view();
+                    let submitted = self.submit_frame(scene, camera, print(&view), &mut timings)?;
+                    (submitted, timings)
+                }
             };
-            let (ids, art) = self.draw_print(scene, camera, target, &mut timings)?;
+            let ids = self.wait_for_ids(&submitted, &mut timings)?;
+            if let Some((next_scene, next_camera)) = next {
+                std::mem::swap(&mut self.output, &mut self.spare_output);
+                let view = self.output_view();
+                let mut next_timings = Timings::default();
+                let next_submitted =
+                    self.submit_frame(next_scene, next_camera, print(&view), &mut next_timings);
+                std::mem::swap(&mut self.output, &mut self.spare_output);
+                self.ahead = Some(Ahead {
+                    scene: next_scene.clone(),
+                    camera: *next_camera,
+                    submitted: next_submitted?,
+                    timings: next_timings,
+                });
+            }
+            if reupload {
+                self.upload_scene(scene, camera)?;
+            }
+            let view = self.output_view();
+            let art = self.finish_print(
+                scene,
+                camera,
+                &submitted.edges,
+                &ids,
+                print(&view),
+                &mut timings,
+            )?;
             let start = Instant::now();
             let image = self.output_readback.read_bytes(&self.context)?;
             timings.final_readback = ms_since(start);
@@ -528,8 +647,16 @@ impl Renderer {
         })
     }
 
+    /// The offscreen colour target's view, made at the options' size if need be.
+    fn output_view(&mut self) -> wgpu::TextureView {
+        OutputTargets::ensure(&mut self.output, self.context.device(), &self.options)
+            .colour_view
+            .clone()
+    }
+
     /// The reference stage alone: the id image of the scene's visible important edges.
     pub fn reference_image(&mut self, scene: &Scene, camera: &Camera) -> Result<IdImage> {
+        self.ahead = None;
         let context = Arc::clone(&self.context);
         context.capture(|| {
             let mut timings = Timings::default();
@@ -544,6 +671,7 @@ impl Renderer {
     /// The baseline: every visible object Lambert-shaded in its colour over the background,
     /// read back as RGBA8 rows.
     pub fn render_plain(&mut self, scene: &Scene, camera: &Camera) -> Result<Vec<u8>> {
+        self.ahead = None;
         let context = Arc::clone(&self.context);
         context.capture(|| {
             scene.validate()?;
@@ -603,6 +731,7 @@ impl Renderer {
                 ),
             ));
         }
+        self.ahead = None;
         let context = Arc::clone(&self.context);
         context.capture(|| {
             let total = Instant::now();

@@ -5,9 +5,10 @@ use std::collections::BTreeSet;
 use std::sync::Arc;
 
 use glam::{Mat4, Vec3};
+use ukiyoe_core::camera::Camera;
 use ukiyoe_core::frame::RenderOptions;
 use ukiyoe_core::render::Renderer;
-use ukiyoe_core::scene::Object;
+use ukiyoe_core::scene::{Object, Scene};
 use ukiyoe_core::style::{BuiltinPattern, Fill, PatternSource};
 
 use crate::common::{
@@ -155,4 +156,68 @@ fn objects_sharing_a_mesh_draw_as_objects_with_their_own_meshes() {
     assert!(a.image == b.image, "instanced and separate draws differ");
     let plain_instanced = r.render_plain(&instanced, &camera).unwrap();
     assert!(plain_instanced == r.render_plain(&separate, &camera).unwrap());
+}
+
+/// A sequence drawn ahead (each next frame's colour blocks and reference pass submitted before
+/// this frame's analysis) gives the frames `render_frame` gives one after another, at reference
+/// scale 1 (one rasterisation) and below; a frame drawn ahead is dropped when the next call asks
+/// for another, or something else is drawn in between.
+#[test]
+fn frames_drawn_ahead_are_the_frames_drawn_one_by_one() {
+    let Some(context) = context() else { return };
+    let scene = boxes();
+    let cameras: Vec<Camera> = (0..4)
+        .map(|i| fit(&scene, 30.0 + 3.0 * i as f32, 25.0))
+        .collect();
+    // The ink changes from frame to frame too: each frame's strokes are drawn in its own.
+    let scenes: Vec<Scene> = (0..cameras.len())
+        .map(|i| {
+            let mut s = scene.clone();
+            for o in &mut s.objects {
+                o.lines.ink = [0.1 * i as f32, 0.05, 0.3 - 0.05 * i as f32];
+            }
+            s
+        })
+        .collect();
+    for reference_scale in [1.0, 0.5] {
+        let options = RenderOptions {
+            reference_scale,
+            ..options(W, H)
+        };
+        let renderer = || Renderer::with_context(Arc::clone(&context), options).unwrap();
+        let (mut one_by_one, mut ahead) = (renderer(), renderer());
+        for (i, (scene, camera)) in scenes.iter().zip(&cameras).enumerate() {
+            let want = one_by_one.render_frame(scene, camera, true).unwrap();
+            let next = scenes.get(i + 1).zip(cameras.get(i + 1));
+            let got = ahead.render_frame_ahead(scene, camera, next, true).unwrap();
+            assert!(
+                got.image == want.image,
+                "frame {i}, reference scale {reference_scale}"
+            );
+            assert_eq!(got.polylines, want.polylines);
+            assert_eq!(got.ids, want.ids);
+        }
+        let scene = &scenes[0];
+        let one_by_one = |later: &Camera| {
+            let mut r = renderer();
+            r.render_frame(scene, &cameras[0], false).unwrap();
+            r.render_frame(scene, later, false).unwrap().image
+        };
+        // Promised camera 1, asked for camera 2.
+        let mut r = renderer();
+        r.render_frame_ahead(scene, &cameras[0], Some((scene, &cameras[1])), false)
+            .unwrap();
+        assert!(
+            r.render_frame(scene, &cameras[2], false).unwrap().image == one_by_one(&cameras[2])
+        );
+        // The reference pass alone between the promise and the frame (it draws over the id
+        // image the frame drawn ahead left).
+        let mut r = renderer();
+        r.render_frame_ahead(scene, &cameras[0], Some((scene, &cameras[1])), false)
+            .unwrap();
+        r.reference_image(scene, &cameras[3]).unwrap();
+        assert!(
+            r.render_frame(scene, &cameras[1], false).unwrap().image == one_by_one(&cameras[1])
+        );
+    }
 }
