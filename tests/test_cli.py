@@ -10,7 +10,7 @@ import subprocess
 import sys
 import weakref
 import xml.etree.ElementTree as ET
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -249,8 +249,9 @@ def test_bench_prints_a_table(gpu: ue.AdapterInfo, cube_obj: Path) -> None:
     assert lines[0].split()[:3] == ["scene", "tris", "edges"] and "fps" in lines[0]
     row = lines[2].split()
     assert row[0] == "cube" and row[1] == "12"
-    assert lines[0].rstrip().endswith("orbit fps")
-    assert float(row[-4]) > 0 and float(row[-1]) > 0  # fps, orbit fps
+    assert lines[0].rstrip().endswith("orbit fps  ahead fps")
+    # fps, orbit fps, ahead fps
+    assert float(row[-5]) > 0 and float(row[-2]) > 0 and float(row[-1]) > 0
 
 
 def test_bench_soak_samples_memory_and_frame_time(gpu: ue.AdapterInfo) -> None:
@@ -421,16 +422,17 @@ def test_a_turntable_stopped_midway_leaves_no_partial_file(
 ) -> None:
     out = cube_obj.parent / "spin.gif"
     out.write_bytes(b"the old spin")
-    render = ue.Renderer.render_frame
+    render = ue.Renderer.render_frames
     calls = []
 
-    def fail_on_the_third(self: ue.Renderer, *args: object, **kwargs: object) -> ue.Frame:
-        calls.append(1)
-        if len(calls) == 3:
-            raise error
-        return render(self, *args, **kwargs)  # type: ignore[arg-type]
+    def fail_on_the_third(self: ue.Renderer, *args: object, **kwargs: object) -> Iterator[ue.Frame]:
+        for frame in render(self, *args, **kwargs):  # type: ignore[arg-type]
+            calls.append(1)
+            if len(calls) == 3:
+                raise error
+            yield frame
 
-    monkeypatch.setattr(ue.Renderer, "render_frame", fail_on_the_third)
+    monkeypatch.setattr(ue.Renderer, "render_frames", fail_on_the_third)
     got, err = cli("turntable", str(cube_obj), "-o", str(out), "--frames", "4", "--size", "64x48")
     assert got == status and len(calls) == 3
     assert err.strip().splitlines()[-1] == message and "Traceback" not in err
@@ -446,11 +448,12 @@ def test_turntable_streams_each_frame_to_the_writer(
     events: list[str] = []
     alive: list[int] = []
     written: list[weakref.ref[np.ndarray]] = []
-    render, open_writer = ue.Renderer.render_frame, files.open_frame_writer
+    render, open_writer = ue.Renderer.render_frames, files.open_frame_writer
 
-    def counted_render(self: ue.Renderer, *args: object, **kwargs: object) -> ue.Frame:
-        events.append("render")
-        return render(self, *args, **kwargs)  # type: ignore[arg-type]
+    def counted_render(self: ue.Renderer, *args: object, **kwargs: object) -> Iterator[ue.Frame]:
+        for frame in render(self, *args, **kwargs):  # type: ignore[arg-type]
+            events.append("render")
+            yield frame
 
     class Recorder:
         def __init__(self, inner: files.FrameWriter) -> None:
@@ -466,7 +469,7 @@ def test_turntable_streams_each_frame_to_the_writer(
             events.append("close")
             self.inner.close()
 
-    monkeypatch.setattr(ue.Renderer, "render_frame", counted_render)
+    monkeypatch.setattr(ue.Renderer, "render_frames", counted_render)
     monkeypatch.setattr(files, "open_frame_writer", lambda *a: Recorder(open_writer(*a)))
     out = cube_obj.parent / "spin.gif"
     status, err = cli(

@@ -97,6 +97,39 @@ def test_same_input_gives_the_same_bytes_and_strokes(renderer: ue.Renderer) -> N
     assert other.image.tobytes() == a.image.tobytes()
 
 
+@pytest.mark.parametrize("reference_scale", [1.0, 0.5])
+def test_frames_drawn_ahead_are_the_frames_drawn_one_by_one(
+    gpu: ue.AdapterInfo, reference_scale: float
+) -> None:
+    scene = cube_scene(fill=ue.Bokashi1())
+    obj = scene.objects[0]
+    cameras = [ue.Camera.fit(scene, 30 + 4 * k, 20, SMALL[0] / SMALL[1]) for k in range(4)]
+    one_by_one = ue.Renderer(*SMALL, reference_scale=reference_scale)
+    ahead = ue.Renderer(*SMALL, reference_scale=reference_scale)
+    expected = [one_by_one.render_frame(scene, c, keep_ids=True) for c in cameras]
+    frames = list(ahead.render_frames(scene, iter(cameras), keep_ids=True))
+    assert len(frames) == len(cameras)
+    for want, got in zip(expected, frames):
+        assert got.image.tobytes() == want.image.tobytes()
+        assert got.strokes == want.strokes
+        assert got.ids is not None and want.ids is not None
+        np.testing.assert_array_equal(got.ids, want.ids)
+    # The scene may change between frames: the frame sent ahead is drawn again.
+    ahead.reset()
+    turned = []
+    for k, frame in enumerate(ahead.render_frames(scene, cameras)):
+        turned.append(frame)
+        obj.transform = _translation(0.02 * (k + 1), 0, 0)
+    obj.transform = np.eye(4)
+    fresh = ue.Renderer(*SMALL, reference_scale=reference_scale)
+    for k, (camera, frame) in enumerate(zip(cameras, turned)):
+        obj.transform = _translation(0.02 * k, 0, 0) if k else np.eye(4)
+        assert frame.image.tobytes() == fresh.render_frame(scene, camera).image.tobytes()
+    assert list(ahead.render_frames(scene, [])) == []
+    with pytest.raises(TypeError, match="cameras must be an iterable"):
+        ahead.render_frames(scene, cameras[0])  # type: ignore[arg-type]
+
+
 def test_keep_ids_matches_the_reference_pass(renderer: ue.Renderer) -> None:
     scene, camera = cube_scene(), cube_camera()
     frame = renderer.render_frame(scene, camera, keep_ids=True)

@@ -217,6 +217,20 @@ class Renderer:
         _Timings,
     ]:
         """Renders one frame of a scene description seen by a camera description."""
+    def render_frame_ahead(
+        self,
+        scene: _SceneDesc,
+        camera: _CameraDesc,
+        next_camera: _CameraDesc | None,
+        keep_ids: bool,
+    ) -> tuple[
+        npt.NDArray[np.uint8],
+        npt.NDArray[np.uint32] | None,
+        list[_PolylineOut],
+        _Timings,
+    ]:
+        """One frame of a sequence, the next one (the same scene seen by `next_camera`)
+        submitted to the GPU before this one's analysis."""
     def reference_image(self, scene: _SceneDesc, camera: _CameraDesc) -> npt.NDArray[np.uint32]:
         """The reference pass alone: the (h, w) uint32 id image."""
     def render_plain(self, scene: _SceneDesc, camera: _CameraDesc) -> npt.NDArray[np.uint8]:

@@ -7,7 +7,9 @@ scene reports the median milliseconds of every stage, the frames per second that
 total gives, and the ratio of that total to a plain render of the same scene (the cost of
 the ukiyo-e look over drawing the scene at all). The orbit fps are sustained: as many frames
 again, each 1° further round, timed from Python end to end (stroke memory, `Stroke`s and all),
-as the viewer and `ukiyoe turntable` draw them.
+as the viewer draws them, and the same orbit again through `Renderer.render_frames`, which
+draws each next frame's colour blocks and reference pass while the frame before is analysed
+(as `ukiyoe turntable` does).
 """
 
 from __future__ import annotations
@@ -49,7 +51,9 @@ PAPER_MODELS = ("magnolia", "teapot", "trumpet")
 class BenchResult:
     """Median timings of one scene: ``stages`` maps :data:`ukiyoe.STAGES` to milliseconds;
     ``plain_ms`` is the median plain render; ``orbit_fps`` the frames per second sustained
-    over an orbit, measured from Python."""
+    over an orbit, measured from Python, one :meth:`Renderer.render_frame` a frame, and
+    ``ahead_fps`` over the same orbit drawn by :meth:`Renderer.render_frames` (each next
+    frame's GPU passes drawn during the analysis of the one before)."""
 
     name: str
     triangles: int
@@ -57,6 +61,7 @@ class BenchResult:
     plain_ms: float = 0.0
     strokes: int = 0
     orbit_fps: float = 0.0
+    ahead_fps: float = 0.0
 
     @property
     def fps(self) -> float:
@@ -155,6 +160,11 @@ def _time_scene(
     for view in orbit:
         renderer.render_frame(scene, view)
     orbit_s = time.perf_counter() - start
+    renderer.reset()
+    start = time.perf_counter()
+    for _ in renderer.render_frames(scene, orbit):
+        pass
+    ahead_s = time.perf_counter() - start
     return BenchResult(
         name=name,
         triangles=sum(o.mesh.triangle_count for o in scene.objects),
@@ -162,6 +172,7 @@ def _time_scene(
         plain_ms=statistics.median(plain),
         strokes=strokes,
         orbit_fps=frames / orbit_s if orbit_s > 0 else float("inf"),
+        ahead_fps=frames / ahead_s if ahead_s > 0 else float("inf"),
     )
 
 
@@ -217,6 +228,7 @@ def format_table(results: Sequence[BenchResult]) -> str:
         "plain",
         "ratio",
         "orbit fps",
+        "ahead fps",
     ]
     rows = [header]
     for r in results:
@@ -229,6 +241,7 @@ def format_table(results: Sequence[BenchResult]) -> str:
                 f"{r.plain_ms:.2f}",
                 f"{r.plain_ratio:.2f}x",
                 f"{r.orbit_fps:.1f}",
+                f"{r.ahead_fps:.1f}",
             ]
         )
     widths = [max(len(row[i]) for row in rows) for i in range(len(header))]

@@ -766,17 +766,21 @@ def _turntable(args: argparse.Namespace) -> int:
         scene, preset = _model_scene(args)
         renderer = _renderer(args, preset)
         writer = open_frame_writer(animation, width, height, args.fps)
+        cameras = (
+            Camera.fit(
+                scene,
+                360.0 * i / args.frames,
+                args.elevation,
+                renderer.aspect,
+                projection=Projection(args.projection),
+            )
+            for i in range(args.frames)
+        )
         try:
-            for i in tqdm(range(args.frames), desc="turntable", unit="frame"):
-                azimuth = 360.0 * i / args.frames
-                camera = Camera.fit(
-                    scene,
-                    azimuth,
-                    args.elevation,
-                    renderer.aspect,
-                    projection=Projection(args.projection),
-                )
-                writer.write(renderer.render_frame(scene, camera).image)
+            # Each next frame's GPU passes are drawn while the one before is analysed.
+            frames = renderer.render_frames(scene, cameras)
+            for frame in tqdm(frames, total=args.frames, desc="turntable", unit="frame"):
+                writer.write(frame.image)
         except BaseException:
             try:
                 writer.close()

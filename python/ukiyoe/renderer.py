@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from typing import Any, cast
 
@@ -192,6 +193,43 @@ class Renderer:
             dict(timings),
             None if ids is None else _readonly(ids),
         )
+
+    def render_frames(
+        self, scene: Scene, cameras: Iterable[Camera], *, keep_ids: bool = False
+    ) -> Iterator[Frame]:
+        """The frames of ``scene`` seen by each of ``cameras`` in turn: the same images and
+        strokes as :meth:`render_frame` called for each, but with each next frame's colour
+        blocks and reference pass drawn on the GPU while the CPU analyses the frame before
+        (``cameras`` is read one camera ahead). The scene may change between frames: a frame
+        whose scene changed after it was sent ahead is drawn again. Nothing else should be
+        drawn with this renderer until the frames are taken (it would drop the frame sent
+        ahead, which costs time, not correctness)."""
+        if not isinstance(cameras, Iterable):
+            raise _type_error("cameras", "an iterable of ukiyoe.Camera", cameras)
+        _check_scene(scene)
+        return self._frames_ahead(scene, iter(cameras), bool(keep_ids))
+
+    def _frames_ahead(
+        self, scene: Scene, pending: Iterator[Camera], keep_ids: bool
+    ) -> Iterator[Frame]:
+        camera = next(pending, None)
+        while camera is not None:
+            following = next(pending, None)
+            view = self._camera(scene, camera)
+            scene_desc, camera_desc = _scene(scene, view)
+            next_desc = None
+            if following is not None:
+                next_desc = self._camera(scene, following)._native(scene._origin())
+            image, ids, polylines, timings = self._native.render_frame_ahead(
+                scene_desc, camera_desc, next_desc, keep_ids
+            )
+            yield Frame(
+                _readonly(image),
+                strokes_from(scene, polylines),
+                dict(timings),
+                None if ids is None else _readonly(ids),
+            )
+            camera = following
 
     def reference_image(self, scene: Scene, camera: Camera | None = None) -> np.ndarray:
         """The reference pass alone: the ``(h, w) uint32`` id image of :attr:`reference_size`

@@ -4,7 +4,7 @@ use std::sync::{Mutex, PoisonError};
 
 use numpy::{PyArray2, PyArray3};
 use pyo3::prelude::*;
-use ukiyoe_core::frame::RenderOptions;
+use ukiyoe_core::frame::{Frame, RenderOptions};
 use ukiyoe_core::render::Renderer;
 use ukiyoe_core::style::Rgb;
 
@@ -152,12 +152,26 @@ impl PyRenderer {
         let scene = scene.into_core();
         let camera = guard(|| camera.to_core())?;
         let frame = py.detach(|| self.with(|r| r.render_frame(&scene, &camera, keep_ids)))?;
-        Ok((
-            rgba_array(py, frame.width, frame.height, frame.image)?,
-            frame.ids.map(|ids| id_array(py, ids)).transpose()?,
-            polylines_out(py, &frame.polylines)?,
-            timings_out(&frame.timings),
-        ))
+        frame_out(py, frame)
+    }
+
+    /// One frame of a sequence, the next one (the same scene seen by `next_camera`) submitted
+    /// to the GPU before this one's analysis.
+    fn render_frame_ahead<'py>(
+        &self,
+        py: Python<'py>,
+        scene: SceneDesc<'py>,
+        camera: CameraDesc,
+        next_camera: Option<CameraDesc>,
+        keep_ids: bool,
+    ) -> PyResult<FrameOut<'py>> {
+        let scene = scene.into_core();
+        let camera = guard(|| camera.to_core())?;
+        let next_camera = next_camera.map(|c| guard(|| c.to_core())).transpose()?;
+        let next = next_camera.as_ref().map(|c| (&scene, c));
+        let frame =
+            py.detach(|| self.with(|r| r.render_frame_ahead(&scene, &camera, next, keep_ids)))?;
+        frame_out(py, frame)
     }
 
     /// The reference pass alone: the (h, w) uint32 id image.
@@ -190,6 +204,16 @@ impl PyRenderer {
         })?;
         rgba_array(py, width, height, image)
     }
+}
+
+/// A rendered frame as Python takes it.
+fn frame_out(py: Python<'_>, frame: Frame) -> PyResult<FrameOut<'_>> {
+    Ok((
+        rgba_array(py, frame.width, frame.height, frame.image)?,
+        frame.ids.map(|ids| id_array(py, ids)).transpose()?,
+        polylines_out(py, &frame.polylines)?,
+        timings_out(&frame.timings),
+    ))
 }
 
 /// Every adapter this machine offers, best first, as "name (backend, device type)".
