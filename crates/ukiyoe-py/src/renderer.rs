@@ -149,10 +149,7 @@ impl PyRenderer {
         camera: CameraDesc,
         keep_ids: bool,
     ) -> PyResult<FrameOut<'py>> {
-        let scene = scene.into_core();
-        let camera = guard(|| camera.to_core())?;
-        let frame = py.detach(|| self.with(|r| r.render_frame(&scene, &camera, keep_ids)))?;
-        frame_out(py, frame)
+        self.render_frame_ahead(py, scene, camera, None, keep_ids)
     }
 
     /// One frame of a sequence, the next one (the same scene seen by `next_camera`) submitted
