@@ -126,6 +126,12 @@ def test_frames_drawn_ahead_are_the_frames_drawn_one_by_one(
         obj.transform = _translation(0.02 * k, 0, 0) if k else np.eye(4)
         assert frame.image.tobytes() == fresh.render_frame(scene, camera).image.tobytes()
     assert list(ahead.render_frames(scene, [])) == []
+    # None is the default camera, as for render_frame.
+    ahead.reset()
+    default = ue.Renderer(*SMALL, reference_scale=reference_scale).render_frame(scene)
+    assert [f.image.tobytes() for f in ahead.render_frames(scene, [None])] == [
+        default.image.tobytes()
+    ]
     with pytest.raises(TypeError, match="cameras must be an iterable"):
         ahead.render_frames(scene, cameras[0])  # type: ignore[arg-type]
 

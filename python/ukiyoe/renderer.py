@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
+from itertools import islice
 from typing import Any, cast
 
 import numpy as np
@@ -184,21 +185,14 @@ class Renderer:
         for this renderer's aspect). With ``keep_ids`` the frame keeps the reference id
         image. Runs without holding the GIL."""
         view = self._camera(scene, camera)
-        image, ids, polylines, timings = self._native.render_frame(
-            *_scene(scene, view), bool(keep_ids)
-        )
-        return Frame(
-            _readonly(image),
-            strokes_from(scene, polylines),
-            dict(timings),
-            None if ids is None else _readonly(ids),
-        )
+        return _frame(scene, self._native.render_frame(*_scene(scene, view), bool(keep_ids)))
 
     def render_frames(
-        self, scene: Scene, cameras: Iterable[Camera], *, keep_ids: bool = False
+        self, scene: Scene, cameras: Iterable[Camera | None], *, keep_ids: bool = False
     ) -> Iterator[Frame]:
-        """The frames of ``scene`` seen by each of ``cameras`` in turn: the same images and
-        strokes as :meth:`render_frame` called for each, but with each next frame's colour
+        """The frames of ``scene`` seen by each of ``cameras`` in turn (None: the default
+        camera of :meth:`render_frame`): the same images and strokes as :meth:`render_frame`
+        called for each, but with each next frame's colour
         blocks and reference pass drawn on the GPU while the CPU analyses the frame before
         (``cameras`` is read one camera ahead). The scene may change between frames: a frame
         whose scene changed after it was sent ahead is drawn again. Nothing else should be
@@ -210,26 +204,18 @@ class Renderer:
         return self._frames_ahead(scene, iter(cameras), bool(keep_ids))
 
     def _frames_ahead(
-        self, scene: Scene, pending: Iterator[Camera], keep_ids: bool
+        self, scene: Scene, cameras: Iterator[Camera | None], keep_ids: bool
     ) -> Iterator[Frame]:
-        camera = next(pending, None)
-        while camera is not None:
-            following = next(pending, None)
-            view = self._camera(scene, camera)
-            scene_desc, camera_desc = _scene(scene, view)
-            next_desc = None
-            if following is not None:
-                next_desc = self._camera(scene, following)._native(scene._origin())
-            image, ids, polylines, timings = self._native.render_frame_ahead(
-                scene_desc, camera_desc, next_desc, keep_ids
-            )
-            yield Frame(
-                _readonly(image),
-                strokes_from(scene, polylines),
-                dict(timings),
-                None if ids is None else _readonly(ids),
-            )
-            camera = following
+        ahead = list(islice(cameras, 1))
+        while ahead:
+            camera = ahead.pop()
+            ahead = list(islice(cameras, 1))
+            scene_desc, camera_desc = _scene(scene, self._camera(scene, camera))
+            next_desc: Any = None
+            if ahead:
+                next_desc = self._camera(scene, ahead[0])._native(scene._origin())
+            native = self._native.render_frame_ahead(scene_desc, camera_desc, next_desc, keep_ids)
+            yield _frame(scene, native)
 
     def reference_image(self, scene: Scene, camera: Camera | None = None) -> np.ndarray:
         """The reference pass alone: the ``(h, w) uint32`` id image of :attr:`reference_size`
@@ -252,6 +238,17 @@ class Renderer:
 def _check_scene(scene: Any) -> None:
     if not isinstance(scene, Scene):
         raise ValueError(f"scene must be a ukiyoe.Scene, got {type(scene).__name__}")
+
+
+def _frame(scene: Scene, native: tuple[Any, Any, Any, Any]) -> Frame:
+    """A :class:`Frame` of what the native module rendered of ``scene``."""
+    image, ids, polylines, timings = native
+    return Frame(
+        _readonly(image),
+        strokes_from(scene, polylines),
+        dict(timings),
+        None if ids is None else _readonly(ids),
+    )
 
 
 def _scene(scene: Scene, camera: Camera) -> tuple[Any, Any]:

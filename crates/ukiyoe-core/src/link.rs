@@ -661,10 +661,9 @@ impl<'a> Linker<'a> {
     /// allowed: its next edge is linkable (or, past up to [`MAX_REPLAY_SKIPS`] of the chain's
     /// edges that are gone from the id image and in no polyline, the first one that is), its
     /// end the chain met is within `max_skip_px` of the chain's end when the link stepped over
-    /// edges, and the two edges' own directions
-    /// turn by less than the maximum angle plus [`REPLAY_ANGLE_MARGIN_RAD`] (edges shorter
-    /// than a pixel have no direction). Both edges' own
-    /// directions, not the direction carried along the chain, so a chain replays alike in
+    /// edges, and the two edges' own directions turn by less than the maximum angle plus
+    /// [`REPLAY_ANGLE_MARGIN_RAD`] (edges shorter than a pixel have no direction). Both edges'
+    /// own directions, not the direction carried along the chain, so a chain replays alike in
     /// either direction and a still scene gives back the chains it gave.
     fn replayed(&self, object: usize, edge: u32, vertex: u32, chain: &Chain) -> Option<(u32, u32)> {
         let o = self.objects[object];
