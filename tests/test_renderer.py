@@ -249,6 +249,16 @@ def test_bad_render_arguments(renderer: ue.Renderer) -> None:
         renderer.render_frame("cube.obj")  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="camera must be a ukiyoe.Camera"):
         renderer.render_frame(cube_scene(), (0, 0, 5))  # type: ignore[arg-type]
+    # Wrong types are TypeErrors (and ValueErrors, for code that catches all bad input).
+    with pytest.raises(TypeError, match="camera must be a ukiyoe.Camera, got tuple"):
+        renderer.render_frame(cube_scene(), (0, 0, 5))  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match="scene must be a ukiyoe.Scene, got str"):
+        renderer.render_frame("cube.obj")  # type: ignore[arg-type]
+    # A bad camera in a sequence is met when its turn comes (the one before is sent first).
+    frames = renderer.render_frames(cube_scene(), [cube_camera(), "front"])  # type: ignore[list-item]
+    assert next(frames).image.shape == (SMALL[1], SMALL[0], 4)
+    with pytest.raises(TypeError, match="camera must be a ukiyoe.Camera, got str"):
+        next(frames)
     with pytest.raises(ValueError, match="no visible objects"):
         renderer.render_frame(ue.Scene())
 

@@ -175,7 +175,7 @@ class Renderer:
         if camera is None:
             return Camera.fit(scene, aspect=self.aspect)
         if not isinstance(camera, Camera):
-            raise ValueError(f"camera must be a ukiyoe.Camera, got {type(camera).__name__}")
+            raise _type_error("camera", "a ukiyoe.Camera", camera)
         return camera
 
     def render_frame(
@@ -211,8 +211,9 @@ class Renderer:
             camera = ahead.pop()
             ahead = list(islice(cameras, 1))
             scene_desc, camera_desc = _scene(scene, self._camera(scene, camera))
+            # A next camera of the wrong type is refused in its own turn, after this frame.
             next_desc: Any = None
-            if ahead:
+            if ahead and (ahead[0] is None or isinstance(ahead[0], Camera)):
                 next_desc = self._camera(scene, ahead[0])._native(scene._origin())
             native = self._native.render_frame_ahead(scene_desc, camera_desc, next_desc, keep_ids)
             yield _frame(scene, native)
@@ -237,7 +238,7 @@ class Renderer:
 
 def _check_scene(scene: Any) -> None:
     if not isinstance(scene, Scene):
-        raise ValueError(f"scene must be a ukiyoe.Scene, got {type(scene).__name__}")
+        raise _type_error("scene", "a ukiyoe.Scene", scene)
 
 
 def _frame(scene: Scene, native: tuple[Any, Any, Any, Any]) -> Frame:

@@ -46,6 +46,7 @@ from typing import Union
 from . import _ukiyoe
 from ._checks import _count
 from .camera import Camera
+from .errors import _type_error
 from .renderer import _DEPTH_BIAS, _DEPTH_BIAS_SLOPE, PAPER_COLOUR, _options
 from .scene import Scene
 from .styles import ColourLike, Preset
@@ -107,9 +108,9 @@ def show(
     unset, or the X server refuses the connection).
     """
     if not isinstance(scene, Scene):
-        raise ValueError(f"scene must be a ukiyoe.Scene, got {type(scene).__name__}")
+        raise _type_error("scene", "a ukiyoe.Scene", scene)
     if camera is not None and not isinstance(camera, Camera):
-        raise ValueError(f"camera must be a ukiyoe.Camera, got {type(camera).__name__}")
+        raise _type_error("camera", "a ukiyoe.Camera", camera)
     options = _options(
         width, height, reference_scale, paper, background, _DEPTH_BIAS, _DEPTH_BIAS_SLOPE
     )
