@@ -20,7 +20,7 @@ use glam::Vec2;
 use orbit::OrbitArgs;
 use ukiyoe_core::lines::max_edge_id;
 use ukiyoe_core::link::Polyline;
-use ukiyoe_core::memory::ChainMemory;
+use ukiyoe_core::memory::{path_ends, ChainMemory};
 use ukiyoe_core::scan::{scan, VisibleEdges};
 
 /// The coherence bench's tolerance for an end that stayed.
@@ -37,7 +37,15 @@ fn cause(
     visible: &VisibleEdges,
     important: &dyn Fn(u32) -> bool,
     drawn: &HashMap<u32, u64>,
-) -> &'static str {
+) -> String {
+    // What became of edge `n`, which went on from the end in the old stroke `old_id`.
+    let fate = |n: u32, old_id: u64| match drawn.get(&n) {
+        _ if !visible.contains(n) && !important(n) => "no longer a feature edge",
+        _ if !visible.contains(n) => "hidden now",
+        Some(&id) if id == old_id => "in the old stroke still",
+        Some(_) => "in another stroke",
+        None => "visible but not drawn",
+    };
     let end_edge = |p: &Polyline| {
         if head {
             p.edges[0]
@@ -48,11 +56,11 @@ fn cause(
     let edge = end_edge(stroke);
     let Some(before) = old.get(&stroke.id) else {
         if !stroke.edges.iter().any(|e| old_edges.contains(e)) {
-            return "new id on new edges (fragment)";
+            return "new id on new edges (fragment)".into();
         }
         // Split off: how the old stroke went on from this end's edge, outside this stroke.
         let Some(s) = old.values().find(|s| s.edges.contains(&edge)) else {
-            return "split off, its end edge new";
+            return "split off, its end edge new".into();
         };
         let k = s.edges.iter().position(|&e| e == edge).unwrap();
         let beyond = [k.checked_sub(1), Some(k + 1)]
@@ -61,49 +69,29 @@ fn cause(
             .filter_map(|k| s.edges.get(k))
             .find(|n| !stroke.edges.contains(n));
         return match beyond {
-            None => "split off, at the old stroke's end",
-            Some(&n) if !visible.contains(n) && !important(n) => {
-                "split off, the old link's edge no longer a feature edge"
-            }
-            Some(&n) if !visible.contains(n) => "split off, the old link's edge hidden now",
-            Some(n) => match drawn.get(n) {
-                Some(&id) if id == s.id => "split off, the old link's edge in the old stroke",
-                Some(_) => "split off, the old link's edge in another stroke",
-                None => "split off, the old link's edge visible but not drawn",
-            },
+            None => "split off, at the old stroke's end".into(),
+            Some(&n) => format!("split off, the old link's edge {}", fate(n, s.id)),
         };
     };
     if end_edge(before) == edge {
-        return "same end edge (slid along it)";
+        return "same end edge (slid along it)".into();
     }
     let Some(k) = before.edges.iter().position(|&e| e == edge) else {
-        return "grown onto new edges";
+        return "grown onto new edges".into();
     };
     // The chain shrank: what became of the edge it went on to before.
     let next = if head { k.checked_sub(1) } else { Some(k + 1) };
     match next.and_then(|k| before.edges.get(k)) {
-        None => "shrunk (end edge now run the other way)",
-        Some(&n) if !visible.contains(n) && !important(n) => {
-            "shrunk, its next edge no longer a feature edge"
-        }
-        Some(&n) if !visible.contains(n) => "shrunk, its next edge hidden now",
-        Some(n) => match drawn.get(n) {
-            Some(&id) if id == stroke.id => "shrunk, its next edge elsewhere in the stroke",
-            Some(_) => "shrunk, its next edge in another stroke",
-            None => "shrunk, its next edge visible but not drawn",
-        },
+        None => "shrunk (end edge now run the other way)".into(),
+        Some(&n) => format!("shrunk, its next edge {}", fate(n, stroke.id)),
     }
-}
-
-fn path_ends(p: &Polyline) -> [Vec2; 2] {
-    [p.points[0], p.points[p.points.len() - 1]]
 }
 
 fn main() {
     let mut orbit = OrbitArgs::parse(std::env::args().skip(1));
     let mut memory = ChainMemory::default();
     let mut before: Option<Vec<Polyline>> = None;
-    let mut causes: BTreeMap<&str, u32> = BTreeMap::new();
+    let mut causes: BTreeMap<String, u32> = BTreeMap::new();
     let mut ends = 0u32;
     for i in 0..orbit.frames {
         let (camera, edges, ids) = orbit.frame(i);
