@@ -28,9 +28,8 @@ pub struct OrbitArgs {
 
 impl OrbitArgs {
     pub fn parse(args: impl Iterator<Item = String>) -> Self {
-        let (gpu, mut args): (Vec<String>, Vec<String>) = args.partition(|a| a == "--gpu");
-        args.reverse();
-        let mut args = std::iter::from_fn(move || args.pop());
+        let (gpu, rest): (Vec<String>, Vec<String>) = args.partition(|a| a == "--gpu");
+        let mut args = rest.into_iter();
         let name = args.next().unwrap_or_else(|| "trumpet".into());
         let frames = args
             .next()
