@@ -14,19 +14,17 @@ mod orbit;
 #[path = "../benches/raster/mod.rs"]
 mod raster;
 
-use std::collections::{BTreeMap, HashMap, HashSet};
+use std::collections::BTreeMap;
 
 use glam::Vec2;
 use orbit::OrbitArgs;
 use ukiyoe_core::camera::Projector;
+use ukiyoe_core::coherence::{links, places};
 use ukiyoe_core::lines::max_edge_id;
 use ukiyoe_core::link::{max_skip_px, Polyline};
 use ukiyoe_core::memory::ChainMemory;
 use ukiyoe_core::params::LineParams;
 use ukiyoe_core::scan::scan;
-
-/// Where an edge is in this frame's strokes: (stroke, position).
-type Places = HashMap<u32, (usize, usize)>;
 
 /// The stroke end at position `k` of `p` (its first or last point), if `k` is an end edge.
 fn end_at(p: &Polyline, k: usize) -> Option<Vec2> {
@@ -37,28 +35,6 @@ fn end_at(p: &Polyline, k: usize) -> Option<Vec2> {
     } else {
         None
     }
-}
-
-/// The consecutive pairs of shared edges (drawn in `other` too) of each stroke.
-fn links(strokes: &[Polyline], other: &Places) -> Vec<(usize, usize, usize)> {
-    let mut out = Vec::new();
-    for (s, p) in strokes.iter().enumerate() {
-        let shared: Vec<usize> = (0..p.edges.len())
-            .filter(|&k| other.contains_key(&p.edges[k]))
-            .collect();
-        out.extend(shared.windows(2).map(|w| (s, w[0], w[1])));
-    }
-    out
-}
-
-fn places(strokes: &[Polyline]) -> Places {
-    let mut places = HashMap::new();
-    for (s, p) in strokes.iter().enumerate() {
-        for (k, &e) in p.edges.iter().enumerate() {
-            places.entry(e).or_insert((s, k));
-        }
-    }
-    places
 }
 
 fn main() {
@@ -87,17 +63,12 @@ fn main() {
                 Some(pixel(v[0])?.distance(pixel(v[1])?))
             };
             let visible = scan(&ids, max_edge_id(&orbit.scene));
-            let (now, then) = (places(&strokes), places(old));
-            let kept: HashSet<(u32, u32)> = links(&strokes, &then)
-                .into_iter()
-                .map(|(s, a, b)| (strokes[s].edges[a], strokes[s].edges[b]))
-                .flat_map(|(a, b)| [(a, b), (b, a)])
-                .collect();
-            for (s, ka, kb) in links(old, &now) {
+            let (then, now) = (places(old), places(&strokes));
+            for ((s, ka, kb), kept) in links(old, &strokes, &then, &now) {
                 let p = &old[s];
                 let (a, b) = (p.edges[ka], p.edges[kb]);
                 total += 1;
-                if kept.contains(&(a, b)) {
+                if kept {
                     continue;
                 }
                 lost += 1;

@@ -35,7 +35,7 @@ pub struct FrameChange {
 }
 
 /// The stroke and position of each edge's first appearance.
-fn places(strokes: &[Polyline]) -> HashMap<u32, (usize, usize)> {
+pub fn places(strokes: &[Polyline]) -> HashMap<u32, (usize, usize)> {
     let mut places = HashMap::new();
     for (s, p) in strokes.iter().enumerate() {
         for (k, &e) in p.edges.iter().enumerate() {
@@ -53,6 +53,40 @@ fn ends(strokes: &[Polyline]) -> Vec<Vec2> {
         .collect()
 }
 
+/// The links of `earlier`'s strokes, as (stroke, position of one edge, position of the next),
+/// each with whether a stroke of `later` makes it too: consecutive edges of a stroke, counting
+/// only edges drawn in both frames (`before` and `after` are the [`places`] of the two), so
+/// that an edge that appears between two others, or drops out, does not break their link.
+pub fn links(
+    earlier: &[Polyline],
+    later: &[Polyline],
+    before: &HashMap<u32, (usize, usize)>,
+    after: &HashMap<u32, (usize, usize)>,
+) -> Vec<((usize, usize, usize), bool)> {
+    let shared_links = |strokes: &[Polyline], other: &HashMap<u32, (usize, usize)>| {
+        let mut links = Vec::new();
+        for (s, p) in strokes.iter().enumerate() {
+            let shared: Vec<usize> = (0..p.edges.len())
+                .filter(|&k| other.contains_key(&p.edges[k]))
+                .collect();
+            links.extend(shared.windows(2).map(|w| (s, w[0], w[1])));
+        }
+        links
+    };
+    let pair = |strokes: &[Polyline], (s, a, b): (usize, usize, usize)| {
+        let (a, b) = (strokes[s].edges[a], strokes[s].edges[b]);
+        (a.min(b), a.max(b))
+    };
+    let kept: HashSet<(u32, u32)> = shared_links(later, before)
+        .into_iter()
+        .map(|link| pair(later, link))
+        .collect();
+    shared_links(earlier, after)
+        .into_iter()
+        .map(|link| (link, kept.contains(&pair(earlier, link))))
+        .collect()
+}
+
 /// Compares the strokes of `earlier` and `later` (output pixels, edges as global ids). An end
 /// has moved when no end of `earlier` lies within `end_tolerance_px` of it. Strokes are
 /// paired as the chain memory pairs them (most shared edges first).
@@ -61,26 +95,9 @@ pub fn compare(earlier: &[Polyline], later: &[Polyline], end_tolerance_px: f32) 
     let after = places(later);
     let mut change = FrameChange::default();
 
-    // Links between edges drawn in both frames, with edges drawn in only one left out: an
-    // edge that appears between two others (or drops out) does not break their link.
-    let pair = |a: u32, b: u32| (a.min(b), a.max(b));
-    let links_of = |strokes: &[Polyline], other: &HashMap<u32, (usize, usize)>| {
-        let mut links = Vec::new();
-        for p in strokes {
-            let shared: Vec<u32> = p
-                .edges
-                .iter()
-                .copied()
-                .filter(|e| other.contains_key(e))
-                .collect();
-            links.extend(shared.windows(2).map(|w| pair(w[0], w[1])));
-        }
-        links
-    };
-    let later_links: HashSet<(u32, u32)> = links_of(later, &before).into_iter().collect();
-    for link in links_of(earlier, &after) {
+    for (_, kept) in links(earlier, later, &before, &after) {
         change.links += 1;
-        change.links_kept += u32::from(later_links.contains(&link));
+        change.links_kept += u32::from(kept);
     }
 
     // Same chain: every shared edge of its earlier stroke is in its later stroke and back.
