@@ -76,6 +76,12 @@ const MAX_STRETCH: f32 = 0.25;
 /// Ends on edges shorter than this (output pixels) are not held.
 const MIN_EDGE_PX: f32 = 0.01;
 
+/// Added to how far apart a chain and a previous chain that was not drawn are, so that of
+/// previous chains sharing as many edges with it a chain continues one that was drawn: a
+/// short piece that was not drawn (pieces of one edge share its id) would otherwise hold it
+/// back as new while the drawn stroke it continues vanishes.
+const UNDRAWN_APART_PX: f32 = 1.0e6;
+
 /// Where a mesh vertex of scene object `object` projects, in output pixels.
 pub type VertexPixelsOf<'a> = dyn Fn(usize, u32) -> Option<Vec2> + 'a;
 
@@ -303,7 +309,11 @@ impl ChainMemory {
                         out.extend(previous.places_of(local(e)).map(|(c, _)| c as u32))
                     },
                     previous.chains.len(),
-                    |m, c| ends_apart(path_ends(&polylines[mine[m]]), previous.chains[c].ends),
+                    |m, c| {
+                        let chain = &previous.chains[c];
+                        let undrawn = if chain.drawn { 0.0 } else { UNDRAWN_APART_PX };
+                        ends_apart(path_ends(&polylines[mine[m]]), chain.ends) + undrawn
+                    },
                 ),
                 None => vec![None; mine.len()],
             };
@@ -1135,6 +1145,24 @@ pub(crate) mod tests {
         let shifted: Vec<f32> = tens.iter().map(|a| a + 1.0).collect();
         let (_, eased) = carried_brush(&stretched, 0, &p, &shifted, |e| e - 1);
         assert!((eased - 0.1 * (1.0 - STRETCH_EASE)).abs() < 1e-6, "{eased}");
+    }
+
+    #[test]
+    fn a_chain_continues_the_drawn_stroke_rather_than_an_undrawn_piece_nearer_to_it() {
+        let scene = scene();
+        let mut memory = ChainMemory::default();
+        // A drawn stroke over edge 1 and a piece of edge 2 too short to be drawn.
+        let mut first = vec![line(0.0, &[1]), line(10.0, &[2])];
+        memory.carry(&scene, &edges(), &flat(&scene), &mut first);
+        memory.set_drawn([first[0].id]);
+        // Both edges in one chain whose ends lie nearer the piece's than the stroke's.
+        let mut joined = line(0.0, &[1, 2]);
+        joined.points[0].x = 2.0;
+        let mut next = vec![joined];
+        memory.carry(&scene, &edges(), &flat(&scene), &mut next);
+        assert_eq!(next[0].id, first[0].id);
+        let min_length = scene.objects[0].lines.params.min_length_px;
+        assert_eq!(next[0].min_length_offset_px, -LENGTH_GRACE * min_length);
     }
 
     #[test]
