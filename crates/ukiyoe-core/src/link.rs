@@ -661,19 +661,22 @@ impl<'a> Linker<'a> {
     /// allowed: its next edge is linkable (or, past up to [`MAX_REPLAY_SKIPS`] of the chain's
     /// edges that are gone from the id image and in no polyline, the first one that is), its
     /// end the chain met is within `max_skip_px` of the chain's end when the link stepped over
-    /// edges, and the two edges' own directions turn by less than the maximum angle plus
-    /// [`REPLAY_ANGLE_MARGIN_RAD`] (edges shorter than a pixel have no direction). Both edges'
-    /// own directions, not the direction carried along the chain, so a chain replays alike in
-    /// either direction and a still scene gives back the chains it gave.
+    /// edges (plus the stepped-over edges' length on screen, where the linker knows where the
+    /// vertices project), and the two edges' own directions turn by less than the maximum
+    /// angle plus [`REPLAY_ANGLE_MARGIN_RAD`] (edges shorter than a pixel have no direction).
+    /// Both edges' own directions, not the direction carried along the chain, so a chain
+    /// replays alike in either direction and a still scene gives back the chains it gave.
     fn replayed(&self, object: usize, edge: u32, vertex: u32, chain: &Chain) -> Option<(u32, u32)> {
         let o = self.objects[object];
         let previous = o.previous?;
         let edges = o.graph.edges();
         let (mut next, mut n) = previous.neighbour_at(edge, edges.get(edge as usize)?.v, vertex)?;
         // Lost edges are stepped over as a search steps over them (and not counted against
-        // the depth, as sub-pixel ones are not): an edge a pixel long that drops out of the id
-        // image between two drawn ones does not cut the chain, nor hand its end to another.
+        // the depth, as sub-pixel ones are not): an edge that drops out of the id image between
+        // two drawn ones does not cut the chain, nor hand its end to another. The gap it leaves
+        // is its own length on screen; only what lies beyond that must be within the skip.
         let mut skipped = 0;
+        let mut skipped_px = 0.0;
         let t = loop {
             if !o.important.contains(next) {
                 return None;
@@ -687,12 +690,16 @@ impl<'a> Linker<'a> {
             }
             skipped += 1;
             let v = edges.get(next as usize)?.v;
+            skipped_px += o
+                .vertices
+                .and_then(|p| Some(p.pixel(v[0])?.distance(p.pixel(v[1])?)))
+                .unwrap_or(0.0);
             (next, n) = previous.neighbour_at(next, v, v[1 - n])?;
         };
         let this = self.traced.get(o.id_offset + edge + 1)?.edge;
         let end = chain.end()?;
         let v = edges.get(next as usize)?.v;
-        if v[n] != vertex && end.distance(t.edge.p[n]) > o.params.max_skip_px {
+        if v[n] != vertex && end.distance(t.edge.p[n]) > o.params.max_skip_px + skipped_px {
             return None;
         }
         let at = usize::from(edges[edge as usize].v[1] == vertex);
@@ -1089,7 +1096,9 @@ mod tests {
     use super::*;
     use std::sync::Arc;
 
-    use crate::camera::ProjectedEdge;
+    use glam::{Mat4, Vec3};
+
+    use crate::camera::{Camera, PixelGrid, ProjectedEdge, Projection};
     use crate::lines::ObjectEdges;
     use crate::memory::tests::flat;
     use crate::memory::{ChainMemory, ObjectChains};
@@ -1119,6 +1128,8 @@ mod tests {
         objects: Vec<(Arc<Mesh>, ImportantEdges)>,
         ids: Vec<u32>,
         trace: TraceParams,
+        /// Whether the linker knows where the vertices project (as a renderer's does).
+        vertices: bool,
     }
 
     impl Scenario {
@@ -1127,6 +1138,7 @@ mod tests {
                 objects: Vec::new(),
                 ids: vec![0; (W * H) as usize],
                 trace: TRACE,
+                vertices: false,
             }
         }
 
@@ -1231,6 +1243,17 @@ mod tests {
                 let e = id - self.offset(object) - 1;
                 traced.trace(&image, id, &self.projected(object, e), self.trace);
             }
+            // Looking along +z with y down the image: vertex (x, y, 0) at pixel (x, y).
+            let camera = Camera::look_at(
+                Vec3::new(W as f32 / 2.0, H as f32 / 2.0, -10.0),
+                Vec3::new(W as f32 / 2.0, H as f32 / 2.0, 0.0),
+                Vec3::NEG_Y,
+                Projection::Orthographic { height: H as f32 },
+                1.0,
+                20.0,
+            )
+            .unwrap();
+            let grid = PixelGrid::output(W, H).unwrap();
             let objects: Vec<LinkObject> = self
                 .objects
                 .iter()
@@ -1241,7 +1264,10 @@ mod tests {
                     important,
                     id_offset: self.offset(i),
                     params,
-                    vertices: None,
+                    vertices: self.vertices.then(|| VertexPixels {
+                        positions: mesh.positions(),
+                        projector: Projector::new(&camera, Mat4::IDENTITY, grid),
+                    }),
                     previous: previous.get(i).copied().flatten(),
                 })
                 .collect();
@@ -1476,11 +1502,20 @@ mod tests {
                 vec![e0, e2]
             )]
         );
-        // A lost edge longer than the skip (8 px against 4) is a gap the chain must not cross.
+        // A lost edge longer than the skip (8 px against 4) is a gap the chain must not cross
+        // where the linker does not know how long the edge is on screen...
         let before = three_in_line(20.5, true).link(params(1, 30.0));
         assert_eq!(before.len(), 1, "{before:?}");
-        let long = three_in_line(20.5, false);
+        let mut long = three_in_line(20.5, false);
         assert_eq!(long.link_after(params(1, 30.0), &before).len(), 2);
+        // ...and where it does, a gap longer than the skip by more than the lost edge.
+        long.vertices = true;
+        assert_eq!(long.link_after(params(1, 30.0), &before).len(), 1);
+        // The end of 0–1 hidden too: 14 px from vertex 2, 6 more than the lost edge.
+        let mut far = three_in_line(20.5, false);
+        far.vertices = true;
+        far.erase(7..13, 4);
+        assert_eq!(far.link_after(params(1, 30.0), &before).len(), 2);
     }
 
     /// A right-angle turn at vertex 1, then straight on east from vertex 2.
