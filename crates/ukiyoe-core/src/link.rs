@@ -130,6 +130,15 @@ pub fn max_skip_px(search_width_px: u32, max_misses: u32) -> f32 {
     search_width_px as f32 + max_misses as f32 + 1.0
 }
 
+/// How far, in `max_skip_px`, the outer piece of an edge may stop short of a vertex where its
+/// chain went on last frame and still be drawn to it. Where edges meet, or a near-parallel
+/// line runs close, the id image gives the pixels near the vertex to another edge, often for
+/// more than a skip: the trumpet's most common lost link was two strokes whose ends faced each
+/// other across their shared vertex, farther apart than the skip. Two skips took the 0.25°
+/// orbit's moved ends from 3.83 to 3.60 % (teapot), 2.10 to 1.90 (trumpet), 4.24 to 3.58
+/// (spot), 1.50 to 1.22 (fandisk) in the Rust bench; three gained at most 0.1 point more.
+const SETTLE_REACH_SKIPS: f32 = 2.0;
+
 /// Edges shorter than this on screen (reference pixels) are sub-pixel: the id image holds at
 /// most a pixel of them, so they carry no direction and cost no link depth.
 pub const SUB_PIXEL_PX: f32 = 1.0;
@@ -622,7 +631,8 @@ impl<'a> Linker<'a> {
 
     /// Piece `k` of local edge `edge` (projected as `edge_px`), connected to each end where the
     /// edge's previous chain went on from that end and the piece, the outermost one there,
-    /// stops short of it by at most `max_skip_px` (then it runs to the exact end). A stroke
+    /// stops short of it by at most [`SETTLE_REACH_SKIPS`] skips (then it runs to the exact
+    /// end). A stroke
     /// that was joined there holds together while the traced pixels near the vertex come and
     /// go; the paper's rule decides everywhere else. (An inner piece is left alone: the gap
     /// between two pieces of one edge is no gap at its end, and the chain that went on there
@@ -647,7 +657,7 @@ impl<'a> Linker<'a> {
             if outermost[i]
                 && !seg.touches[i]
                 && edge_px.exact[i]
-                && seg.p[i].distance(edge_px.p[i]) <= o.params.max_skip_px
+                && seg.p[i].distance(edge_px.p[i]) <= SETTLE_REACH_SKIPS * o.params.max_skip_px
                 && previous.neighbour_at(edge, ends, ends[i]).is_some()
             {
                 settled.touches[i] = true;
@@ -1424,6 +1434,25 @@ mod tests {
     }
 
     #[test]
+    fn a_stroke_joined_at_a_vertex_holds_there_across_up_to_two_skips_of_lost_pixels() {
+        let whole = painted_chain().link(params(1, 30.0));
+        assert_eq!(whole.len(), 1, "{whole:?}");
+        // Edge 1–2 loses its last 7 px before vertex 2 (the skip is 4): a fresh linker splits
+        // the line there, the chain that went on at vertex 2 holds.
+        let mut lost = painted_chain();
+        lost.erase(15..22, 4);
+        assert_eq!(lost.link(params(1, 30.0)).len(), 2);
+        assert_eq!(
+            paths(&lost.link_after(params(1, 30.0), &whole)),
+            paths(&whole)
+        );
+        // 9 px, more than two skips: split.
+        let mut far = painted_chain();
+        far.erase(13..22, 4);
+        assert_eq!(far.link_after(params(1, 30.0), &whole).len(), 2);
+    }
+
+    #[test]
     fn a_gap_opening_inside_an_edge_drawn_whole_holds_closed_until_wider_than_a_skip() {
         let whole = painted_chain().link(params(1, 30.0));
         assert_eq!(whole.len(), 1, "{whole:?}");
@@ -1511,10 +1540,11 @@ mod tests {
         // ...and where it does, a gap longer than the skip by more than the lost edge.
         long.vertices = true;
         assert_eq!(long.link_after(params(1, 30.0), &before).len(), 1);
-        // The end of 0–1 hidden too: 14 px from vertex 2, 6 more than the lost edge.
+        // Most of 0–1 hidden too (too far from vertex 1 to be held there): its end 17 px from
+        // vertex 2, 9 more than the lost edge.
         let mut far = three_in_line(20.5, false);
         far.vertices = true;
-        far.erase(7..13, 4);
+        far.erase(4..13, 4);
         assert_eq!(far.link_after(params(1, 30.0), &before).len(), 2);
     }
 
