@@ -130,14 +130,16 @@ pub fn max_skip_px(search_width_px: u32, max_misses: u32) -> f32 {
     search_width_px as f32 + max_misses as f32 + 1.0
 }
 
-/// How far, in `max_skip_px`, the outer piece of an edge may stop short of a vertex where its
-/// chain went on last frame and still be drawn to it. Where edges meet, or a near-parallel
-/// line runs close, the id image gives the pixels near the vertex to another edge, often for
-/// more than a skip: the trumpet's most common lost link was two strokes whose ends faced each
-/// other across their shared vertex, farther apart than the skip. Two skips took the 0.25°
-/// orbit's moved ends from 3.83 to 3.60 % (teapot), 2.10 to 1.90 (trumpet), 4.24 to 3.58
-/// (spot), 1.50 to 1.22 (fandisk) in the Rust bench; three gained at most 0.1 point more.
-const SETTLE_REACH_SKIPS: f32 = 2.0;
+/// How wide (in `max_skip_px`) a gap in an edge of last frame's chain may open and still be
+/// held closed: between the outer piece of the edge and a vertex where the chain went on, and
+/// between two pieces of an edge drawn whole. Where edges meet, or a near-parallel line runs
+/// close, the id image gives a few pixels of the edge to another one, often more than a skip's
+/// worth: the trumpet's most common lost link was two strokes whose ends faced each other
+/// across their shared vertex, farther apart than the skip. Two skips at the vertex took the
+/// 0.25° orbit's moved ends from 3.83 to 3.60 % (teapot), 2.10 to 1.90 (trumpet), 4.24 to 3.58
+/// (spot), 1.50 to 1.22 (fandisk) in the Rust bench (three gained at most 0.1 point more), and
+/// inside an edge then to 3.14, 1.85, 3.38 and 1.22 %.
+const HELD_GAP_SKIPS: f32 = 2.0;
 
 /// Edges shorter than this on screen (reference pixels) are sub-pixel: the id image holds at
 /// most a pixel of them, so they carry no direction and cost no link depth.
@@ -600,14 +602,15 @@ impl<'a> Linker<'a> {
     }
 
     /// The traced segments of local `edge` to link: with chain memory, consecutive ones at most
-    /// `max_skip_px` apart are one where the previous frame traced the edge in one piece. A
-    /// gap that opens inside a stroke's edge (a few line pixels lost to the depth test, or an
-    /// occluder's first sliver) holds closed until it is wider than a link may skip, as a gap
-    /// at its vertex does (see `settle`); once open it stays open until the trace closes it.
+    /// [`HELD_GAP_SKIPS`] skips apart are one where the previous frame traced the edge in one
+    /// piece. A gap that opens inside a stroke's edge (a few line pixels lost to the depth
+    /// test or to another line, or an occluder's first sliver) holds closed until it is wider
+    /// than that, as a gap at its vertex does (see `settle`); once open it stays open until
+    /// the trace closes it.
     fn pieces(&self, object: usize, edge: u32, traced: &TracedEdge<'a>) -> Cow<'a, [Segment]> {
         let segments = traced.segments;
         let o = self.objects[object];
-        let max_gap = o.params.max_skip_px;
+        let max_gap = HELD_GAP_SKIPS * o.params.max_skip_px;
         let gap = |a: &Segment, b: &Segment| a.p[1].distance(b.p[0]);
         let holds = |w: &[Segment]| gap(&w[0], &w[1]) <= max_gap;
         if segments.len() < 2
@@ -631,7 +634,7 @@ impl<'a> Linker<'a> {
 
     /// Piece `k` of local edge `edge` (projected as `edge_px`), connected to each end where the
     /// edge's previous chain went on from that end and the piece, the outermost one there,
-    /// stops short of it by at most [`SETTLE_REACH_SKIPS`] skips (then it runs to the exact
+    /// stops short of it by at most [`HELD_GAP_SKIPS`] skips (then it runs to the exact
     /// end). A stroke
     /// that was joined there holds together while the traced pixels near the vertex come and
     /// go; the paper's rule decides everywhere else. (An inner piece is left alone: the gap
@@ -657,7 +660,7 @@ impl<'a> Linker<'a> {
             if outermost[i]
                 && !seg.touches[i]
                 && edge_px.exact[i]
-                && seg.p[i].distance(edge_px.p[i]) <= SETTLE_REACH_SKIPS * o.params.max_skip_px
+                && seg.p[i].distance(edge_px.p[i]) <= HELD_GAP_SKIPS * o.params.max_skip_px
                 && previous.neighbour_at(edge, ends, ends[i]).is_some()
             {
                 settled.touches[i] = true;
@@ -1453,7 +1456,7 @@ mod tests {
     }
 
     #[test]
-    fn a_gap_opening_inside_an_edge_drawn_whole_holds_closed_until_wider_than_a_skip() {
+    fn a_gap_opening_inside_an_edge_drawn_whole_holds_closed_until_wider_than_two_skips() {
         let whole = painted_chain().link(params(1, 30.0));
         assert_eq!(whole.len(), 1, "{whole:?}");
         // Three pixels lost in the middle of edge 1–2: pieces 4 px apart (the skip).
@@ -1468,9 +1471,20 @@ mod tests {
             paths(&narrow.link_after(params(1, 30.0), &split)),
             paths(&split)
         );
-        // Five pixels: wider than a link may skip, it opens.
-        let mut wide = painted_chain();
-        wide.erase(15..20, 4);
+        // Six pixels lost, pieces 7 px apart: within two skips, held too.
+        let mut wider = painted_chain();
+        wider.erase(14..20, 4);
+        assert_eq!(wider.link(params(1, 30.0)).len(), 2);
+        assert_eq!(
+            paths(&wider.link_after(params(1, 30.0), &whole)),
+            paths(&whole)
+        );
+        // Pieces 11 px apart inside an 18 px edge: wider than two skips, it opens.
+        let long = three_in_line(30.5, true);
+        let whole = long.link(params(1, 30.0));
+        assert_eq!(whole.len(), 1, "{whole:?}");
+        let mut wide = long;
+        wide.erase(16..26, 4);
         assert_eq!(wide.link_after(params(1, 30.0), &whole).len(), 2);
     }
 
