@@ -130,15 +130,16 @@ pub fn max_skip_px(search_width_px: u32, max_misses: u32) -> f32 {
     search_width_px as f32 + max_misses as f32 + 1.0
 }
 
-/// How wide (in `max_skip_px`) a gap in an edge of last frame's chain may open and still be
-/// held closed: between the outer piece of the edge and a vertex where the chain went on, and
-/// between two pieces of an edge drawn whole. Where edges meet, or a near-parallel line runs
+/// How wide (in `max_skip_px`) a gap in last frame's chain may open and still be held closed:
+/// between the outer piece of an edge and a vertex where the chain went on, between two pieces
+/// of an edge drawn whole, and beyond lost edges a replayed link steps over. Where edges meet, or a near-parallel line runs
 /// close, the id image gives a few pixels of the edge to another one, often more than a skip's
 /// worth: the trumpet's most common lost link was two strokes whose ends faced each other
 /// across their shared vertex, farther apart than the skip. Two skips at the vertex took the
 /// 0.25° orbit's moved ends from 3.83 to 3.60 % (teapot), 2.10 to 1.90 (trumpet), 4.24 to 3.58
-/// (spot), 1.50 to 1.22 (fandisk) in the Rust bench (three gained at most 0.1 point more), and
-/// inside an edge then to 3.14, 1.85, 3.38 and 1.22 %.
+/// (spot), 1.50 to 1.22 (fandisk) in the Rust bench (three gained at most 0.1 point more),
+/// inside an edge then to 3.14, 1.85, 3.38 and 1.22 %, beyond lost edges to 3.12, 1.78, 3.24
+/// and 1.22 %.
 const HELD_GAP_SKIPS: f32 = 2.0;
 
 /// Edges shorter than this on screen (reference pixels) are sub-pixel: the id image holds at
@@ -673,12 +674,12 @@ impl<'a> Linker<'a> {
     /// The link the previous frame made from local `edge` at its end `vertex`, if it is still
     /// allowed: its next edge is linkable (or, past up to [`MAX_REPLAY_SKIPS`] of the chain's
     /// edges that are gone from the id image and in no polyline, the first one that is), its
-    /// end the chain met is within `max_skip_px` of the chain's end when the link stepped over
-    /// edges (plus the stepped-over edges' length on screen, where the linker knows where the
-    /// vertices project), and the two edges' own directions turn by less than the maximum
-    /// angle plus [`REPLAY_ANGLE_MARGIN_RAD`] (edges shorter than a pixel have no direction).
-    /// Both edges' own directions, not the direction carried along the chain, so a chain
-    /// replays alike in either direction and a still scene gives back the chains it gave.
+    /// end the chain met is within [`HELD_GAP_SKIPS`] skips of the chain's end when the link
+    /// stepped over edges (plus the stepped-over edges' length on screen, where the linker
+    /// knows where the vertices project), and the two edges' own directions turn by less than
+    /// the maximum angle plus [`REPLAY_ANGLE_MARGIN_RAD`] (edges shorter than a pixel have no
+    /// direction). Both edges' own directions, not the direction carried along the chain, so a
+    /// chain replays alike in either direction and a still scene gives back the chains it gave.
     fn replayed(&self, object: usize, edge: u32, vertex: u32, chain: &Chain) -> Option<(u32, u32)> {
         let o = self.objects[object];
         let previous = o.previous?;
@@ -687,7 +688,8 @@ impl<'a> Linker<'a> {
         // Lost edges are stepped over as a search steps over them (and not counted against
         // the depth, as sub-pixel ones are not): an edge that drops out of the id image between
         // two drawn ones does not cut the chain, nor hand its end to another. The gap it leaves
-        // is its own length on screen; only what lies beyond that must be within the skip.
+        // is its own length on screen; only what lies beyond that must be within reach, as a
+        // gap held closed inside an edge.
         let mut skipped = 0;
         let mut skipped_px = 0.0;
         let t = loop {
@@ -712,7 +714,9 @@ impl<'a> Linker<'a> {
         let this = self.traced.get(o.id_offset + edge + 1)?.edge;
         let end = chain.end()?;
         let v = edges.get(next as usize)?.v;
-        if v[n] != vertex && end.distance(t.edge.p[n]) > o.params.max_skip_px + skipped_px {
+        if v[n] != vertex
+            && end.distance(t.edge.p[n]) > HELD_GAP_SKIPS * o.params.max_skip_px + skipped_px
+        {
             return None;
         }
         let at = usize::from(edges[edge as usize].v[1] == vertex);
@@ -1531,7 +1535,7 @@ mod tests {
     #[test]
     fn a_chain_replays_past_a_short_edge_lost_between_two_drawn_ones() {
         // Depth 1: a fresh linker cannot reach 2–3 across the lost 1–2; the chain that ran
-        // through it last frame steps over it while the gap is within the skip.
+        // through it last frame steps over it while the gap is within reach.
         let before = three_in_line(14.5, true).link(params(1, 30.0));
         assert_eq!(before.len(), 1, "{before:?}");
         let lost = three_in_line(14.5, false);
@@ -1545,18 +1549,18 @@ mod tests {
                 vec![e0, e2]
             )]
         );
-        // A lost edge longer than the skip (8 px against 4) is a gap the chain must not cross
-        // where the linker does not know how long the edge is on screen...
-        let before = three_in_line(20.5, true).link(params(1, 30.0));
+        // A lost edge longer than two skips (12 px against 8) is a gap the chain must not
+        // cross where the linker does not know how long the edge is on screen...
+        let before = three_in_line(24.5, true).link(params(1, 30.0));
         assert_eq!(before.len(), 1, "{before:?}");
-        let mut long = three_in_line(20.5, false);
+        let mut long = three_in_line(24.5, false);
         assert_eq!(long.link_after(params(1, 30.0), &before).len(), 2);
-        // ...and where it does, a gap longer than the skip by more than the lost edge.
+        // ...and where it does, a gap longer than two skips plus the lost edge.
         long.vertices = true;
         assert_eq!(long.link_after(params(1, 30.0), &before).len(), 1);
-        // Most of 0–1 hidden too (too far from vertex 1 to be held there): its end 17 px from
+        // Most of 0–1 hidden too (too far from vertex 1 to be held there): its end 21 px from
         // vertex 2, 9 more than the lost edge.
-        let mut far = three_in_line(20.5, false);
+        let mut far = three_in_line(24.5, false);
         far.vertices = true;
         far.erase(4..13, 4);
         assert_eq!(far.link_after(params(1, 30.0), &before).len(), 2);
