@@ -108,6 +108,14 @@ pub struct LinkParams {
     pub max_skip_px: f32,
 }
 
+impl LinkParams {
+    /// The widest gap (reference pixels) in last frame's chain that is held closed:
+    /// [`HELD_GAP_SKIPS`] skips.
+    fn held_gap_px(&self) -> f32 {
+        HELD_GAP_SKIPS * self.max_skip_px
+    }
+}
+
 impl From<&LineParams> for LinkParams {
     fn from(p: &LineParams) -> Self {
         Self {
@@ -132,14 +140,14 @@ pub fn max_skip_px(search_width_px: u32, max_misses: u32) -> f32 {
 
 /// How wide (in `max_skip_px`) a gap in last frame's chain may open and still be held closed:
 /// between the outer piece of an edge and a vertex where the chain went on, between two pieces
-/// of an edge drawn whole, and beyond lost edges a replayed link steps over. Where edges meet, or a near-parallel line runs
-/// close, the id image gives a few pixels of the edge to another one, often more than a skip's
-/// worth: the trumpet's most common lost link was two strokes whose ends faced each other
-/// across their shared vertex, farther apart than the skip. Two skips at the vertex took the
-/// 0.25° orbit's moved ends from 3.83 to 3.60 % (teapot), 2.10 to 1.90 (trumpet), 4.24 to 3.58
-/// (spot), 1.50 to 1.22 (fandisk) in the Rust bench (three gained at most 0.1 point more),
-/// inside an edge then to 3.14, 1.85, 3.38 and 1.22 %, beyond lost edges to 3.12, 1.78, 3.24
-/// and 1.22 %.
+/// of an edge drawn whole, and beyond lost edges a replayed link steps over. Where edges meet,
+/// or a near-parallel line runs close, the id image gives a few pixels of the edge to another
+/// one, often more than a skip's worth: the trumpet's most common lost link was two strokes
+/// whose ends faced each other across their shared vertex, farther apart than the skip. Two
+/// skips at the vertex took the 0.25° orbit's moved ends from 3.83 to 3.60 % (teapot), 2.10 to
+/// 1.90 (trumpet), 4.24 to 3.58 (spot), 1.50 to 1.22 (fandisk) in the Rust bench (three gained
+/// at most 0.1 point more), inside an edge then to 3.14, 1.85, 3.38 and 1.22 %, beyond lost
+/// edges to 3.12, 1.78, 3.24 and 1.22 %.
 const HELD_GAP_SKIPS: f32 = 2.0;
 
 /// Edges shorter than this on screen (reference pixels) are sub-pixel: the id image holds at
@@ -611,7 +619,7 @@ impl<'a> Linker<'a> {
     fn pieces(&self, object: usize, edge: u32, traced: &TracedEdge<'a>) -> Cow<'a, [Segment]> {
         let segments = traced.segments;
         let o = self.objects[object];
-        let max_gap = HELD_GAP_SKIPS * o.params.max_skip_px;
+        let max_gap = o.params.held_gap_px();
         let gap = |a: &Segment, b: &Segment| a.p[1].distance(b.p[0]);
         let holds = |w: &[Segment]| gap(&w[0], &w[1]) <= max_gap;
         if segments.len() < 2
@@ -635,12 +643,11 @@ impl<'a> Linker<'a> {
 
     /// Piece `k` of local edge `edge` (projected as `edge_px`), connected to each end where the
     /// edge's previous chain went on from that end and the piece, the outermost one there,
-    /// stops short of it by at most [`HELD_GAP_SKIPS`] skips (then it runs to the exact
-    /// end). A stroke
-    /// that was joined there holds together while the traced pixels near the vertex come and
-    /// go; the paper's rule decides everywhere else. (An inner piece is left alone: the gap
-    /// between two pieces of one edge is no gap at its end, and the chain that went on there
-    /// is the outer one's.)
+    /// stops short of it by at most [`HELD_GAP_SKIPS`] skips (then it runs to the exact end).
+    /// A stroke that was joined there holds together while the traced pixels near the vertex
+    /// come and go; the paper's rule decides everywhere else. (An inner piece is left alone:
+    /// the gap between two pieces of one edge is no gap at its end, and the chain that went on
+    /// there is the outer one's.)
     fn settle(
         &self,
         object: usize,
@@ -661,7 +668,7 @@ impl<'a> Linker<'a> {
             if outermost[i]
                 && !seg.touches[i]
                 && edge_px.exact[i]
-                && seg.p[i].distance(edge_px.p[i]) <= HELD_GAP_SKIPS * o.params.max_skip_px
+                && seg.p[i].distance(edge_px.p[i]) <= o.params.held_gap_px()
                 && previous.neighbour_at(edge, ends, ends[i]).is_some()
             {
                 settled.touches[i] = true;
@@ -714,9 +721,7 @@ impl<'a> Linker<'a> {
         let this = self.traced.get(o.id_offset + edge + 1)?.edge;
         let end = chain.end()?;
         let v = edges.get(next as usize)?.v;
-        if v[n] != vertex
-            && end.distance(t.edge.p[n]) > HELD_GAP_SKIPS * o.params.max_skip_px + skipped_px
-        {
+        if v[n] != vertex && end.distance(t.edge.p[n]) > o.params.held_gap_px() + skipped_px {
             return None;
         }
         let at = usize::from(edges[edge as usize].v[1] == vertex);
@@ -1140,6 +1145,20 @@ mod tests {
         }
     }
 
+    /// Looking along +z with y down the image: vertex (x, y, 0) at pixel (x, y).
+    fn image_plane() -> Projector {
+        let camera = Camera::look_at(
+            Vec3::new(W as f32 / 2.0, H as f32 / 2.0, -10.0),
+            Vec3::new(W as f32 / 2.0, H as f32 / 2.0, 0.0),
+            Vec3::NEG_Y,
+            Projection::Orthographic { height: H as f32 },
+            1.0,
+            20.0,
+        )
+        .unwrap();
+        Projector::new(&camera, Mat4::IDENTITY, PixelGrid::output(W, H).unwrap())
+    }
+
     /// Objects lying in the image plane: vertex (x, y) projects to pixel (x, y).
     struct Scenario {
         objects: Vec<(Arc<Mesh>, ImportantEdges)>,
@@ -1260,17 +1279,6 @@ mod tests {
                 let e = id - self.offset(object) - 1;
                 traced.trace(&image, id, &self.projected(object, e), self.trace);
             }
-            // Looking along +z with y down the image: vertex (x, y, 0) at pixel (x, y).
-            let camera = Camera::look_at(
-                Vec3::new(W as f32 / 2.0, H as f32 / 2.0, -10.0),
-                Vec3::new(W as f32 / 2.0, H as f32 / 2.0, 0.0),
-                Vec3::NEG_Y,
-                Projection::Orthographic { height: H as f32 },
-                1.0,
-                20.0,
-            )
-            .unwrap();
-            let grid = PixelGrid::output(W, H).unwrap();
             let objects: Vec<LinkObject> = self
                 .objects
                 .iter()
@@ -1283,7 +1291,7 @@ mod tests {
                     params,
                     vertices: self.vertices.then(|| VertexPixels {
                         positions: mesh.positions(),
-                        projector: Projector::new(&camera, Mat4::IDENTITY, grid),
+                        projector: image_plane(),
                     }),
                     previous: previous.get(i).copied().flatten(),
                 })
