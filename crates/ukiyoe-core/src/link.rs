@@ -364,8 +364,18 @@ struct Restart {
     piece: Piece,
 }
 
+/// The cosines of the largest turns an object's links may make, taken once per frame.
+#[derive(Debug, Clone, Copy)]
+struct TurnLimits {
+    link: f32,
+    /// A link of the previous frame made again (see [`REPLAY_ANGLE_MARGIN_RAD`]).
+    replay: f32,
+}
+
 struct Linker<'a> {
     objects: &'a [LinkObject<'a>],
+    /// Per object.
+    turns: Vec<TurnLimits>,
     /// Object indices by ascending id_offset, for the id → object lookup.
     order: Vec<usize>,
     traced: &'a TracedEdges,
@@ -397,8 +407,19 @@ impl<'a> Linker<'a> {
         order.sort_by_key(|&i| (objects[i].id_offset, i));
         let largest_visible = visible.ids().last().copied().unwrap_or(0);
         let most_edges = objects.iter().map(|o| o.graph.len()).max().unwrap_or(0);
+        let turns = objects
+            .iter()
+            .map(|o| {
+                let replay = o.params.max_angle_rad + REPLAY_ANGLE_MARGIN_RAD;
+                TurnLimits {
+                    link: o.params.max_angle_rad.cos(),
+                    replay: replay.min(std::f32::consts::PI).cos(),
+                }
+            })
+            .collect();
         Self {
             objects,
+            turns,
             order,
             traced,
             visible,
@@ -727,8 +748,7 @@ impl<'a> Linker<'a> {
         let at = usize::from(edges[edge as usize].v[1] == vertex);
         let arriving = self.direction(object, this.p[at] - this.p[1 - at]);
         let leaving = self.direction(object, t.edge.p[1 - n] - t.edge.p[n]);
-        let limit = (o.params.max_angle_rad + REPLAY_ANGLE_MARGIN_RAD).min(std::f32::consts::PI);
-        turn_below(arriving, leaving, limit.cos()).then_some((next, v[n]))
+        turn_below(arriving, leaving, self.turns[object].replay).then_some((next, v[n]))
     }
 
     /// Whether local edge `x` belongs to a chain of the previous frame (which takes it back
@@ -757,7 +777,7 @@ impl<'a> Linker<'a> {
         }
         let stamp = self.new_stamp();
         self.visited[edge as usize] = stamp;
-        let cos_max = o.params.max_angle_rad.cos();
+        let cos_max = self.turns[object].link;
         let end = chain.end();
         let max_skip_sq = o.params.max_skip_px * o.params.max_skip_px;
         let near_end = |p: Vec2| end.is_some_and(|e| e.distance_squared(p) <= max_skip_sq);
@@ -945,7 +965,8 @@ impl Linker<'_> {
     /// the linker steps over lost edges), and again from the joined polyline's new end.
     fn join_ends(&mut self) {
         let mut alive = vec![true; self.out.len()];
-        let mut balance: Vec<i64> = (0..self.out.len()).map(|i| self.balance(i)).collect();
+        // Counted when a search first meets the polyline: most are never met.
+        let mut balance: Vec<Option<i64>> = vec![None; self.out.len()];
         let mut ends = OpenEnds::with_capacity(2 * self.out.len());
         for i in 0..self.out.len() {
             for end in [End::Head, End::Tail] {
@@ -959,7 +980,7 @@ impl Linker<'_> {
         for i in 0..self.out.len() {
             for end in [End::Tail, End::Head] {
                 while alive[i] && self.open[i][end as usize] {
-                    let Some((j, other)) = self.partner(i, end, &alive, &balance, &ends) else {
+                    let Some((j, other)) = self.partner(i, end, &alive, &mut balance, &ends) else {
                         break;
                     };
                     let mut joined = std::mem::take(&mut self.out[j]);
@@ -969,7 +990,8 @@ impl Linker<'_> {
                     if turned {
                         joined.reverse();
                     }
-                    balance[i] += if turned { -balance[j] } else { balance[j] };
+                    // Counted again from the joined edges when it is next needed.
+                    balance[i] = None;
                     let far = self.open[j][other.other() as usize];
                     let mine = std::mem::take(&mut self.out[i]);
                     self.out[i] = match end {
@@ -1019,20 +1041,20 @@ impl Linker<'_> {
     }
 
     /// The first open end of another live polyline that `end` of polyline `i` may link to
-    /// (`balance` as [`Linker::balance`], kept up to date through the joins).
+    /// (`balance` holds [`Linker::balance`] of the polylines counted so far).
     fn partner(
         &mut self,
         i: usize,
         end: End,
         alive: &[bool],
-        balance: &[i64],
+        balance: &mut [Option<i64>],
         ends: &OpenEnds,
     ) -> Option<(usize, End)> {
         let object = self.out_objects[i];
         let o = self.objects[object];
         let (vertex, out_dir, point) = self.end_of(i, end)?;
         let out_dir = self.direction(object, out_dir);
-        let cos_max = o.params.max_angle_rad.cos();
+        let cos_max = self.turns[object].link;
         let max_skip_sq = o.params.max_skip_px * o.params.max_skip_px;
         let stamp = self.new_stamp();
         let mut frontier = std::mem::take(&mut self.frontier);
@@ -1054,7 +1076,9 @@ impl Linker<'_> {
                     }
                     // Meeting head to head or tail to tail, the partner is turned round: not
                     // when that runs it against the way its edges ran in the previous frame.
-                    if (end == End::Tail) == (other == End::Tail) && balance[j] > 0 {
+                    if (end == End::Tail) == (other == End::Tail)
+                        && *balance[j].get_or_insert_with(|| self.balance(j)) > 0
+                    {
                         continue;
                     }
                     let Some((w, d, q)) = self.end_of(j, other) else {

@@ -292,6 +292,7 @@ impl ChainMemory {
         let mut next = Vec::with_capacity(scene.objects.len());
         let mut next_id = self.next_id;
         let mut path = StrokePath::default();
+        let mut scratch = BrushScratch::default();
         // Polylines continuing a previous chain come in its order, new ones after them.
         let mut order: Vec<(usize, usize, usize)> = (0..polylines.len())
             .map(|i| (usize::MAX, usize::MAX, i))
@@ -401,7 +402,8 @@ impl ChainMemory {
                 let (id, (origin, stretch)) = match (matched, previous) {
                     (Some(c), Some(previous)) => {
                         let old = &previous.chains[c];
-                        (old.id, carried_brush(previous, c, p, &arc, local))
+                        let brush = carried_brush(previous, c, p, &arc, local, &mut scratch);
+                        (old.id, brush)
                     }
                     _ => {
                         let id = next_id;
@@ -793,52 +795,60 @@ fn carried_brush(
     p: &Polyline,
     arc: &[f32],
     local: impl Fn(u32) -> u32,
+    scratch: &mut BrushScratch,
 ) -> (f32, f32) {
     let old = &previous.chains[c];
     let was = |k: usize| old.origin_px + (1.0 + old.stretch) * old.arc_px[k];
     // (arc length now, brush coordinate then) of each shared edge, in this polyline's order,
     // and whether every one of them is where it was.
     let mut still = true;
-    let shared: Vec<(f32, f32)> = p
-        .edges
-        .iter()
-        .zip(&p.edge_reversed)
-        .zip(arc)
-        .filter_map(|((&e, &reversed), &a)| {
-            let (_, k) = previous
-                .places_of(local(e))
-                .find(|&(chain, _)| chain == c)?;
-            still &= a == old.arc_px[k];
-            (old.reversed[k] == reversed).then(|| (a, was(k)))
-        })
-        .filter(|(a, b)| a.is_finite() && b.is_finite())
-        .collect();
-    if shared.is_empty() {
+    let BrushScratch { shared, values } = scratch;
+    shared.clear();
+    shared.extend(
+        p.edges
+            .iter()
+            .zip(&p.edge_reversed)
+            .zip(arc)
+            .filter_map(|((&e, &reversed), &a)| {
+                let (_, k) = previous
+                    .places_of(local(e))
+                    .find(|&(chain, _)| chain == c)?;
+                still &= a == old.arc_px[k];
+                (old.reversed[k] == reversed).then(|| (a, was(k)))
+            })
+            .filter(|(a, b)| a.is_finite() && b.is_finite()),
+    );
+    let Some(&first) = shared.first() else {
         return (0.0, 0.0);
-    }
+    };
     // A stroke that did not move keeps its brush exactly, eased or not: a still view after a
     // turn stays still.
     if still && shared.len() == p.edges.len() {
         return (old.origin_px, old.stretch);
     }
-    let mut rates = Vec::new();
-    let mut anchor = shared[0];
+    values.clear();
+    let mut anchor = first;
     for &(a, b) in &shared[1..] {
         if (a - anchor.0).abs() >= STRETCH_SPAN_PX {
-            rates.push((b - anchor.1) / (a - anchor.0));
+            values.push((b - anchor.1) / (a - anchor.0));
             anchor = (a, b);
         }
     }
-    let stretch = match median(&mut rates) {
+    let stretch = match median(values) {
         Some(rate) if rate.is_finite() => rate - 1.0,
         _ => old.stretch,
     };
     let stretch = (stretch * (1.0 - STRETCH_EASE)).clamp(-MAX_STRETCH, MAX_STRETCH);
-    let mut shifts: Vec<f32> = shared
-        .iter()
-        .map(|&(a, b)| b - (1.0 + stretch) * a)
-        .collect();
-    (median(&mut shifts).unwrap_or(0.0), stretch)
+    values.clear();
+    values.extend(shared.iter().map(|&(a, b)| b - (1.0 + stretch) * a));
+    (median(values).unwrap_or(0.0), stretch)
+}
+
+/// The buffers [`carried_brush`] fills, kept from one chain to the next.
+#[derive(Default)]
+struct BrushScratch {
+    shared: Vec<(f32, f32)>,
+    values: Vec<f32>,
 }
 
 /// The median of `values` (the upper one of an even count), sorting them.
@@ -1129,8 +1139,17 @@ pub(crate) mod tests {
         // The edges now project 11 px long: an origin alone would leave the stroke's ends
         // 2 px off their brush coordinates; stretched, every edge stays within 0.1 px.
         let elevens: Vec<f32> = (0..5).map(|k| 11.0 * k as f32).collect();
-        let (origin, stretch) =
-            carried_brush(&remembered(tens.clone(), 0.0), 0, &p, &elevens, |e| e - 1);
+        let brush = |previous: &ObjectChains, arc: &[f32]| {
+            carried_brush(
+                previous,
+                0,
+                &p,
+                arc,
+                |e| e - 1,
+                &mut BrushScratch::default(),
+            )
+        };
+        let (origin, stretch) = brush(&remembered(tens.clone(), 0.0), &elevens);
         assert!(stretch < 0.0 && stretch > -MAX_STRETCH, "{stretch}");
         for (a, was) in elevens.iter().zip(&tens) {
             assert!((origin + (1.0 + stretch) * a - was).abs() < 0.1);
@@ -1138,12 +1157,9 @@ pub(crate) mod tests {
         // Unmoved, the brush is the old one exactly, stretched or not; moved, a stretch eases
         // off a little a frame.
         let stretched = remembered(tens.clone(), 0.1);
-        assert_eq!(
-            carried_brush(&stretched, 0, &p, &tens, |e| e - 1),
-            (0.0, 0.1)
-        );
+        assert_eq!(brush(&stretched, &tens), (0.0, 0.1));
         let shifted: Vec<f32> = tens.iter().map(|a| a + 1.0).collect();
-        let (_, eased) = carried_brush(&stretched, 0, &p, &shifted, |e| e - 1);
+        let (_, eased) = brush(&stretched, &shifted);
         assert!((eased - 0.1 * (1.0 - STRETCH_EASE)).abs() < 1e-6, "{eased}");
     }
 
