@@ -284,11 +284,27 @@ pub fn linked_stages(scene: &Scene, camera: &Camera, ids: &IdImage) -> Result<Ve
     Ok(polylines)
 }
 
+/// `edges` by scene object index (the first for an object, as a search would find), so that
+/// per-polyline lookups cost the same for one object as for thousands.
+fn by_object(edges: &[ObjectEdges]) -> Vec<Option<&ObjectEdges>> {
+    let count = edges
+        .iter()
+        .map(|e| e.object as usize + 1)
+        .max()
+        .unwrap_or(0);
+    let mut of = vec![None; count];
+    for e in edges {
+        of[e.object as usize].get_or_insert(e);
+    }
+    of
+}
+
 /// Gives each polyline its edges' kind flags this frame (from `edges`, the frame's important
 /// edges), which choose the stroke's width by kind.
 pub fn assign_edge_kinds(polylines: &mut [Polyline], edges: &[ObjectEdges]) {
+    let edges_of = by_object(edges);
     for p in polylines {
-        let Some(e) = edges.iter().find(|e| e.object == p.object) else {
+        let Some(&Some(e)) = edges_of.get(p.object as usize) else {
             continue;
         };
         p.edge_kinds = p
@@ -316,10 +332,11 @@ pub fn assign_depth_widths(
 ) {
     let forward = (camera.target - camera.eye).normalize_or_zero();
     let perspective = matches!(camera.projection, Projection::Perspective { .. });
+    let edges_of = by_object(edges);
     for p in polylines {
-        let (Some(object), Some(e)) = (
+        let (Some(object), Some(&Some(e))) = (
             scene.objects.get(p.object as usize),
-            edges.iter().find(|e| e.object == p.object),
+            edges_of.get(p.object as usize),
         ) else {
             continue;
         };
