@@ -516,6 +516,7 @@ mod tests {
 
     use super::*;
     use crate::camera::Projection;
+    use crate::important::{kind, ImportantEdges};
     use crate::mesh::Mesh;
     use crate::scene::Object;
     use crate::trace::testing::paint_line;
@@ -727,5 +728,33 @@ mod tests {
         let visible = scan(&ids, max_edge_id(&scene));
         let traced = trace_visible(&scene, &camera, &wrong[..1], &ids, &visible);
         assert_eq!(traced.len(), 4);
+    }
+
+    #[test]
+    fn each_polyline_takes_the_kinds_of_its_own_objects_edges_in_any_order() {
+        let edges: Vec<ObjectEdges> = [(0, 0, kind::SILHOUETTE), (1, 4, kind::CREASE)]
+            .into_iter()
+            .rev()
+            .map(|(object, id_offset, flag)| ObjectEdges {
+                object,
+                id_offset,
+                important: ImportantEdges {
+                    ids: vec![0, 1, 2, 3],
+                    kinds: vec![flag; 4],
+                    flags: vec![flag; 4],
+                },
+            })
+            .collect();
+        let line = |object: u32, ids: Vec<u32>| Polyline {
+            object,
+            edges: ids,
+            ..Polyline::default()
+        };
+        let mut polylines = vec![line(1, vec![5, 6]), line(0, vec![1]), line(2, vec![1])];
+        assign_edge_kinds(&mut polylines, &edges);
+        assert_eq!(polylines[0].edge_kinds, vec![kind::CREASE; 2]);
+        assert_eq!(polylines[1].edge_kinds, vec![kind::SILHOUETTE]);
+        // An object without important edges this frame keeps none.
+        assert!(polylines[2].edge_kinds.is_empty());
     }
 }
