@@ -187,6 +187,8 @@ class Mesh:
             wide = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
             self._offset = _bounds_origin(wide)
             points = (wide - self._offset).astype(np.float32)
+        # Asked of every object sharing the mesh in every frame: kept rather than recounted.
+        self._re_centred = bool(self._offset.any())
         self._native = _ukiyoe.Mesh(points, triangles)
 
     @classmethod
@@ -262,7 +264,7 @@ class Mesh:
     def positions(self) -> np.ndarray:
         """Welded vertex positions, ``(n, 3) float32``, read-only."""
         local = self._native.positions()
-        if not self._offset.any():
+        if not self._re_centred:
             return _readonly(local)
         return _readonly((local + self._offset).astype(np.float32))
 
@@ -514,12 +516,14 @@ class SceneObject:
         """The mesh's centre in world units, float64."""
         return self.transform[:3, :3] @ self.mesh.centre + self.transform[:3, 3]
 
-    def _native(self, origin: np.ndarray) -> tuple[SceneObject, tuple[float, ...]]:
+    def _native(
+        self, origin: np.ndarray, at_world_origin: bool
+    ) -> tuple[SceneObject, tuple[float, ...]]:
         """The object as the native module takes it: itself (read by attribute) and its
-        transform composed in float64 relative to the frame's origin, so the core's f32 matrix
-        holds only what is near (the mesh's own offset and the object's place cancel the
-        origin)."""
-        if origin.any() or self.mesh._offset.any():
+        transform composed in float64 relative to the frame's origin (``at_world_origin``
+        when that is the world origin), so the core's f32 matrix holds only what is near (the
+        mesh's own offset and the object's place cancel the origin)."""
+        if not at_world_origin or self.mesh._re_centred:
             placed = _shifted(-origin) @ self.transform @ _shifted(self.mesh._offset)
         else:
             placed = self.transform
@@ -706,7 +710,8 @@ class Scene:
         ]
 
     def _native_objects(self, origin: np.ndarray) -> list[tuple[SceneObject, tuple[float, ...]]]:
-        return [obj._native(origin) for obj in self.objects]
+        at_world_origin = not origin.any()
+        return [obj._native(origin, at_world_origin) for obj in self.objects]
 
     def _native(self, origin: np.ndarray | None = None) -> dict[str, Any]:
         """The description the native module takes: ``objects`` and ``lights``, in
