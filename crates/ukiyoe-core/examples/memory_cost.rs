@@ -7,9 +7,12 @@
 //! cargo build --release -p ukiyoe-core --example memory_cost
 //! for mode in stateless coherent; do
 //!   valgrind --tool=callgrind --toggle-collect="memory_cost::analyse_$mode" \
-//!     target/release/examples/memory_cost [MODEL] 2>&1 | grep Collected
+//!     target/release/examples/memory_cost [MODEL] [STEP_DEG] 2>&1 | grep Collected
 //! done
 //! ```
+//!
+//! `STEP_DEG` is the orbit's step (0.25° by default); 0 renders one still view 12 times, as a
+//! viewer does while nobody moves it.
 
 #[path = "../benches/models/mod.rs"]
 #[allow(dead_code)]
@@ -28,7 +31,6 @@ use ukiyoe_core::scan::IdImage;
 use ukiyoe_core::scene::Scene;
 
 const FRAMES: usize = 12;
-const STEP_DEG: f32 = 0.25;
 
 struct Frame {
     camera: Camera,
@@ -62,6 +64,9 @@ fn analyse_coherent(scene: &Scene, f: &Frame, output: PixelGrid, memory: &mut Ch
 
 fn main() {
     let name = std::env::args().nth(1).unwrap_or_else(|| "trumpet".into());
+    let step_deg: f32 = std::env::args()
+        .nth(2)
+        .map_or(0.25, |a| a.parse().expect("a step in degrees"));
     let output = grid(1280, 720);
     let Some(mesh) = load(&name) else {
         std::process::exit(1);
@@ -69,7 +74,7 @@ fn main() {
     let (scene, _) = framed(mesh, output);
     let frames: Vec<Frame> = (0..FRAMES)
         .map(|i| {
-            let camera = orbit_camera(&scene, 30.0 + i as f32 * STEP_DEG, output);
+            let camera = orbit_camera(&scene, 30.0 + i as f32 * step_deg, output);
             let edges = scene_important_edges(&scene, &camera).expect("valid scene");
             let ids = raster::reference_image(&scene, &camera, &edges, output);
             Frame { camera, edges, ids }
