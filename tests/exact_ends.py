@@ -14,13 +14,19 @@ breaks where the exact lines run on and strokes go on beyond: where chains split
 
 Run as a benchmark (1280×720, crease 45.57°, 36 frames of 0.25° from azimuth 30°)::
 
-    python tests/exact_ends.py [MODEL ...]
+    python tests/exact_ends.py [--elevation DEG] [MODEL ...]
+
+The oracle's camera looks down from 45°; ``--elevation 20`` looks from 20°, as ``ukiyoe bench
+--coherence`` does (at the oracle's distance, not ``Camera.fit``'s).
 """
 
 from __future__ import annotations
 
+import argparse
+import math
 import sys
 from dataclasses import dataclass
+from types import ModuleType
 
 import numpy as np
 import ukiyoe as ue
@@ -115,8 +121,37 @@ class Tally:
             self.short_of_line += int(len(ring) > 0 and (~near(drawn[2], ring, 2.0)).mean() > 0.3)
 
 
+def look_from(oracle: ModuleType, elevation_deg: float) -> None:
+    """Makes ``oracle.camera`` (which the oracle's ray cast calls too) look from
+    ``elevation_deg`` above the horizon instead of 45°, at the same distance."""
+    own = oracle.camera
+
+    def camera(verts, W, H, azimuth=0.0, dist_factor=1.0):  # type: ignore[no-untyped-def]  # noqa: N803
+        cam = own(verts, W, H, azimuth=azimuth, dist_factor=dist_factor)
+        a, e = math.radians(azimuth), math.radians(elevation_deg)
+        back = np.array([math.sin(a) * math.cos(e), math.sin(e), math.cos(a) * math.cos(e)])
+        forward = -back
+        right = np.cross(forward, [0.0, 1.0, 0.0])
+        right /= np.linalg.norm(right)
+        cam.update(
+            eye=cam["centre"] + cam["dist"] * back,
+            fwd=forward,
+            right=right,
+            up=np.cross(right, forward),
+        )
+        return cam
+
+    oracle.camera = camera
+
+
 def main(argv: list[str]) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--elevation", type=float, default=45.0, help="camera elevation, deg")
+    parser.add_argument("models", nargs="*", default=["teapot", "trumpet", "spot", "fandisk"])
+    args = parser.parse_args(argv)
     oracle, _ = oracle_modules()
+    if args.elevation != 45.0:
+        look_from(oracle, args.elevation)
     width, height = SIZE
     lines = ue.LineStyle(crease_angle_deg=CREASE_DEG)
     print(
@@ -124,7 +159,7 @@ def main(argv: list[str]) -> int:
         " at a moved exact end, stopping short of the exact line, other\n"
         "model      exact  moved | strokes  moved  share | at exact  short  other"
     )
-    for name in argv or ["teapot", "trumpet", "spot", "fandisk"]:
+    for name in args.models:
         path = str(MODELS / f"{name}.obj")
         verts, _ = oracle.load_obj(path)
         scene = ue.Scene()
