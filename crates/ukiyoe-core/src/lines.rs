@@ -284,9 +284,9 @@ pub fn linked_stages(scene: &Scene, camera: &Camera, ids: &IdImage) -> Result<Ve
     Ok(polylines)
 }
 
-/// `edges` by scene object index (the first for an object, as a search would find), so that
-/// per-polyline lookups cost the same for one object as for thousands.
-fn by_object(edges: &[ObjectEdges]) -> Vec<Option<&ObjectEdges>> {
+/// `edges` by scene object index, so that per-polyline lookups cost the same for one object
+/// as for thousands ([`analyse`] refuses an object listed twice).
+pub(crate) fn by_object(edges: &[ObjectEdges]) -> Vec<Option<&ObjectEdges>> {
     let count = edges
         .iter()
         .map(|e| e.object as usize + 1)
@@ -421,6 +421,7 @@ pub fn analyse(
             format!("one per scene object ({})", scene.objects.len()),
         ));
     }
+    let mut listed = vec![false; scene.objects.len()];
     for e in edges {
         let Some(object) = scene.objects.get(e.object as usize) else {
             return Err(Error::param(
@@ -429,6 +430,13 @@ pub fn analyse(
                 "a scene object",
             ));
         };
+        if std::mem::replace(&mut listed[e.object as usize], true) {
+            return Err(Error::param(
+                "edges",
+                format!("object {} twice", e.object),
+                "each scene object once",
+            ));
+        }
         let count = object.mesh.edges().len();
         if !(e.important.flags.is_empty() || e.important.flags.len() == count) {
             return Err(Error::param(
@@ -610,6 +618,32 @@ mod tests {
         let mut camera = front_camera();
         camera.near = -1.0;
         assert!(scene_important_edges(&two_squares(), &camera).is_err());
+    }
+
+    #[test]
+    fn analyse_refuses_edges_that_do_not_list_each_object_once() {
+        let scene = two_squares();
+        let camera = front_camera();
+        let edges = scene_important_edges(&scene, &camera).unwrap();
+        let ids = reference(&scene, &camera, &edges, REFERENCE);
+        let refusal = |edges: &[ObjectEdges]| {
+            let mut timings = Timings::default();
+            match analyse(&scene, &camera, edges, &ids, OUTPUT, None, &mut timings) {
+                Err(Error::InvalidParam { name, value, .. }) => (name, value),
+                other => panic!("{:?}", other.map(|art| art.polylines.len())),
+            }
+        };
+        let twice = [edges[0].clone(), edges[0].clone()];
+        assert_eq!(refusal(&twice), ("edges", "object 0 twice".into()));
+        let mut elsewhere = edges.clone();
+        elsewhere[1].object = 2;
+        assert_eq!(refusal(&elsewhere), ("edges", "object 2".into()));
+        assert_eq!(refusal(&edges[..1]), ("edges", "1 objects".into()));
+        // Listed in another order, the objects are still each found.
+        let reversed = [edges[1].clone(), edges[0].clone()];
+        let mut timings = Timings::default();
+        let art = analyse(&scene, &camera, &reversed, &ids, OUTPUT, None, &mut timings).unwrap();
+        assert_eq!(art.polylines.len(), 2);
     }
 
     #[test]

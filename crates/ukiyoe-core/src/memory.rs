@@ -16,7 +16,7 @@
 
 use glam::Vec2;
 
-use crate::lines::ObjectEdges;
+use crate::lines::{self, ObjectEdges};
 use crate::link::Polyline;
 use crate::params::LineParams;
 use crate::scene::{Object, Scene};
@@ -277,12 +277,7 @@ impl ChainMemory {
         pixel_of: &VertexPixelsOf<'_>,
         polylines: &mut Vec<Polyline>,
     ) {
-        let mut offsets = vec![None; scene.objects.len()];
-        for e in edges {
-            if let Some(slot) = offsets.get_mut(e.object as usize) {
-                *slot = Some(e.id_offset);
-            }
-        }
+        let edges_of = lines::by_object(edges);
         let mut members: Vec<Vec<usize>> = vec![Vec::new(); scene.objects.len()];
         for (i, p) in polylines.iter().enumerate() {
             if let Some(m) = members.get_mut(p.object as usize) {
@@ -298,7 +293,11 @@ impl ChainMemory {
             .map(|i| (usize::MAX, usize::MAX, i))
             .collect();
         for (index, object) in scene.objects.iter().enumerate() {
-            let offset = offsets[index].unwrap_or(0);
+            let offset = edges_of
+                .get(index)
+                .copied()
+                .flatten()
+                .map_or(0, |e| e.id_offset);
             let local = |id: u32| id.wrapping_sub(offset).wrapping_sub(1);
             let width = object.lines.params.stroke_width_px;
             let mine = &members[index];
