@@ -36,9 +36,19 @@ pub(crate) fn remove_padding(
 }
 
 /// As [`remove_padding`], decoding native-order 32-bit texels byte-wise (the mapped slice may
-/// be unaligned, so it is never cast).
-pub(crate) fn u32_rows(data: &[u8], row_bytes: usize, padded_row: usize, rows: usize) -> Vec<u32> {
-    let mut out = Vec::with_capacity(row_bytes / 4 * rows);
+/// be unaligned, so it is never cast), into `out` in place of what it held. Reusing `out`
+/// matters: a fresh image-sized allocation is fresh pages, and faulting them in costs several
+/// times the copy (Python's allocator pattern hands such buffers back to the system each
+/// frame).
+pub(crate) fn u32_rows_into(
+    data: &[u8],
+    row_bytes: usize,
+    padded_row: usize,
+    rows: usize,
+    out: &mut Vec<u32>,
+) {
+    out.clear();
+    out.reserve(row_bytes / 4 * rows);
     for row in data.chunks_exact(padded_row).take(rows) {
         out.extend(
             row[..row_bytes]
@@ -46,7 +56,6 @@ pub(crate) fn u32_rows(data: &[u8], row_bytes: usize, padded_row: usize, rows: u
                 .map(|b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]])),
         );
     }
-    out
 }
 
 /// A reusable staging buffer for one texture at a time. The copy asks for the buffer to be
@@ -128,9 +137,12 @@ impl Readback {
         self.read_with(context, remove_padding)
     }
 
-    /// The copied 32-bit texels (R32Uint ids), native byte order like the GPU's, tight rows.
-    pub fn read_u32s(&mut self, context: &RenderContext) -> Result<Vec<u32>> {
-        self.read_with(context, u32_rows)
+    /// The copied 32-bit texels (R32Uint ids), native byte order like the GPU's, tight rows,
+    /// into `out` in place of what it held.
+    pub fn read_u32s_into(&mut self, context: &RenderContext, out: &mut Vec<u32>) -> Result<()> {
+        self.read_with(context, |data, row, padded, rows| {
+            u32_rows_into(data, row, padded, rows, out)
+        })
     }
 
     /// Waits for the mapping (polling only if the caller has not already waited for the
@@ -192,10 +204,10 @@ mod tests {
         let word = |r: u8, i: u8| {
             u32::from_ne_bytes([r * 10 + i, r * 10 + i + 1, r * 10 + i + 2, r * 10 + i + 3])
         };
-        assert_eq!(u32_rows(&padded, 4, 8, 2), [word(0, 0), word(1, 0)]);
-        assert_eq!(
-            u32_rows(&padded, 8, 8, 2),
-            [word(0, 0), word(0, 4), word(1, 0), word(1, 4)]
-        );
+        let mut out = vec![7; 9];
+        u32_rows_into(&padded, 4, 8, 2, &mut out);
+        assert_eq!(out, [word(0, 0), word(1, 0)]);
+        u32_rows_into(&padded, 8, 8, 2, &mut out);
+        assert_eq!(out, [word(0, 0), word(0, 4), word(1, 0), word(1, 4)]);
     }
 }

@@ -291,8 +291,9 @@ impl ReferencePass {
         self.readback.copy(device, encoder, &targets.ids, 4);
     }
 
-    /// Reads the ids copied by the last [`ReferencePass::encode`], after its submission.
-    pub fn read_ids(&mut self, context: &RenderContext) -> Result<Vec<u32>> {
-        self.readback.read_u32s(context)
+    /// Reads the ids copied by the last [`ReferencePass::encode`], after its submission, into
+    /// `ids` in place of what it held.
+    pub fn read_ids_into(&mut self, context: &RenderContext, ids: &mut Vec<u32>) -> Result<()> {
+        self.readback.read_u32s_into(context, ids)
     }
 }

@@ -102,6 +102,9 @@ pub struct Renderer {
     /// The frame whose colour and reference passes were submitted ahead, if any.
     ahead: Option<Ahead>,
     sheet: PaperSheet,
+    /// The last id image's storage, when no frame kept it: read into again rather than
+    /// allocated anew (see [`super::readback::u32_rows_into`]).
+    spare_ids: Vec<u32>,
     /// This frame's visible objects, nearest first.
     order: Vec<usize>,
     output_readback: Readback,
@@ -181,6 +184,7 @@ impl Renderer {
                 spare_output: None,
                 ahead: None,
                 sheet: PaperSheet::default(),
+                spare_ids: Vec::new(),
                 order: Vec::new(),
                 output_readback: Readback::default(),
                 chains: ChainMemory::default(),
@@ -337,7 +341,8 @@ impl Renderer {
     fn read_reference(&mut self, timings: &mut Timings) -> Result<IdImage> {
         let start = Instant::now();
         let (width, height) = self.options.reference_size();
-        let ids = self.reference.read_ids(&self.context)?;
+        let mut ids = std::mem::take(&mut self.spare_ids);
+        self.reference.read_ids_into(&self.context, &mut ids)?;
         let image = IdImage::new(width, height, ids)?;
         timings.reference_readback = ms_since(start);
         Ok(image)
@@ -635,12 +640,18 @@ impl Renderer {
             let start = Instant::now();
             let image = self.output_readback.read_bytes(&self.context)?;
             timings.final_readback = ms_since(start);
+            let ids = if keep_ids {
+                Some(ids)
+            } else {
+                self.spare_ids = ids.ids;
+                None
+            };
             timings.total = ms_since(total);
             Ok(Frame {
                 width: self.options.width,
                 height: self.options.height,
                 image,
-                ids: keep_ids.then_some(ids),
+                ids,
                 polylines: art.polylines,
                 timings,
             })
@@ -742,7 +753,8 @@ impl Renderer {
                 debug,
                 readback: false,
             };
-            let (_, art) = self.draw_print(scene, camera, target, &mut timings)?;
+            let (ids, art) = self.draw_print(scene, camera, target, &mut timings)?;
+            self.spare_ids = ids.ids;
             timings.total = ms_since(total);
             Ok((art.polylines, timings))
         })
