@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import io
+import pickle
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -210,3 +211,29 @@ def test_svg_outlines_fill_each_visible_stroke(gpu: ue.AdapterInfo) -> None:
     assert len(filled) == sum(s.visible for s in frame.strokes)
     assert all(p.get("d", "").endswith("Z") and p.get("stroke") == "none" for p in filled)
     assert "stroke-dasharray" in frame.to_svg(outlines=True)
+
+
+def test_a_rendered_frame_makes_its_strokes_when_read_with_the_styles_it_was_drawn_with(
+    gpu: ue.AdapterInfo,
+) -> None:
+    scene = cube_scene(lines=ue.LineStyle(ink=(0.1, 0.2, 0.3), stroke_width_px=4.0))
+    renderer = ue.Renderer(*SMALL, coherent=False)
+    camera = cube_camera()
+    frame = renderer.render_frame(scene, camera)
+    expected = ue.stages.analyse(scene, camera, renderer.reference_image(scene, camera), *SMALL)[0]
+    # Restyled after the frame was drawn, before its strokes are first read.
+    scene.objects[0].lines = ue.LineStyle(ink=(0.9, 0.0, 0.0), stroke_width_px=1.0)
+    assert len(frame.strokes) > 0
+    assert frame.strokes == expected
+    assert frame.strokes is frame.strokes
+    assert {(s.ink, s.width_px) for s in frame.strokes} == {((0.1, 0.2, 0.3), 4.0)}
+
+
+def test_a_frame_pickles_with_its_strokes(gpu: ue.AdapterInfo) -> None:
+    frame = ue.Renderer(*SMALL).render_frame(cube_scene(), cube_camera())
+    copy = pickle.loads(pickle.dumps(frame))
+    assert len(copy.strokes) > 0 and copy.strokes == frame.strokes
+    assert np.array_equal(copy.image, frame.image) and copy.timings == frame.timings
+    replaced = _frame()
+    replaced.strokes = frame.strokes
+    assert replaced.strokes == frame.strokes

@@ -5,7 +5,7 @@ from __future__ import annotations
 import builtins
 import io
 import os
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
@@ -151,13 +151,14 @@ class Frame:
     """One rendered frame.
 
     - ``image``: ``(height, width, 4) uint8`` RGBA, top row first, read-only.
-    - ``strokes``: the drawn :class:`Stroke` polylines.
+    - ``strokes``: the drawn :class:`Stroke` polylines (a renderer's frame makes them when
+      they are first read, so a frame whose strokes are never read does not pay for them).
     - ``timings``: milliseconds per stage (see :data:`STAGES`).
     - ``ids``: the reference id image ``(h, w) uint32`` (0 = background, else the global
       edge id) when rendered with ``keep_ids=True``, else None.
     """
 
-    __slots__ = ("image", "strokes", "timings", "ids")
+    __slots__ = ("image", "timings", "ids", "_strokes", "_make_strokes")
 
     def __init__(
         self,
@@ -167,9 +168,39 @@ class Frame:
         ids: np.ndarray | None = None,
     ) -> None:
         self.image = image
-        self.strokes = strokes
+        self._strokes: tuple[Stroke, ...] | None = strokes
+        self._make_strokes: Callable[[], tuple[Stroke, ...]] | None = None
         self.timings = dict(timings)
         self.ids = ids
+
+    @classmethod
+    def _with_strokes_later(
+        cls,
+        image: np.ndarray,
+        make_strokes: Callable[[], tuple[Stroke, ...]],
+        timings: Mapping[str, float],
+        ids: np.ndarray | None,
+    ) -> Frame:
+        """A frame whose strokes ``make_strokes`` makes when they are first read: turning
+        thousands of polylines into :class:`Stroke` s costs milliseconds that a frame wanted
+        only for its image need not pay."""
+        frame = cls(image, (), timings, ids)
+        frame._strokes, frame._make_strokes = None, make_strokes
+        return frame
+
+    @property
+    def strokes(self) -> tuple[Stroke, ...]:
+        """The drawn :class:`Stroke` polylines."""
+        if self._strokes is None and self._make_strokes is not None:
+            self._strokes, self._make_strokes = self._make_strokes(), None
+        return () if self._strokes is None else self._strokes
+
+    @strokes.setter
+    def strokes(self, strokes: tuple[Stroke, ...]) -> None:
+        self._strokes, self._make_strokes = strokes, None
+
+    def __reduce__(self) -> tuple[type[Frame], tuple[object, ...]]:
+        return (Frame, (self.image, self.strokes, self.timings, self.ids))
 
     @property
     def width(self) -> int:

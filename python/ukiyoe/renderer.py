@@ -242,11 +242,14 @@ def _check_scene(scene: Any) -> None:
 
 
 def _frame(scene: Scene, native: tuple[Any, Any, Any, Any]) -> Frame:
-    """A :class:`Frame` of what the native module rendered of ``scene``."""
+    """A :class:`Frame` of what the native module rendered of ``scene``, its strokes made
+    when first read, with the line styles the objects have now (styles are frozen, so
+    changing an object's afterwards does not reach this frame)."""
     image, ids, polylines, timings = native
-    return Frame(
+    styles = [obj.lines for obj in scene.objects]
+    return Frame._with_strokes_later(
         _readonly(image),
-        strokes_from(scene, polylines),
+        lambda: _strokes(styles, polylines),
         dict(timings),
         None if ids is None else _readonly(ids),
     )
@@ -266,11 +269,16 @@ NativePolyline = tuple[
 
 def strokes_from(scene: Scene, polylines: list[NativePolyline]) -> tuple[Stroke, ...]:
     """Native polylines as :class:`Stroke` s carrying their object's stroke width and ink."""
+    return _strokes([obj.lines for obj in scene.objects], polylines)
+
+
+def _strokes(styles: list[LineStyle], polylines: list[NativePolyline]) -> tuple[Stroke, ...]:
+    """:func:`strokes_from` with each object's line style, by object index."""
     strokes = []
     # Per object: whether its style inks or scales some kind of line apart (looked up once).
     apart: dict[int, bool] = {}
     for obj, points, edges, stroke_id, origin, arcs, kinds, visible, factors, kind in polylines:
-        lines = scene.objects[obj].lines
+        lines = styles[obj]
         if obj not in apart:
             apart[obj] = _kinds_apart(lines)
         ink, scale = (
