@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import copy as copy_module
 import dataclasses
+import pickle
 
 import numpy as np
 import pytest
 import ukiyoe as ue
-from conftest import cube_scene
+from conftest import SMALL, cube_camera, cube_scene
 
 
 def test_line_style_defaults_are_the_papers() -> None:
@@ -139,3 +141,25 @@ def test_kind_inks_are_colours_or_none() -> None:
 def test_presets_draw_the_contour_heavier_than_the_folds(preset: ue.Preset) -> None:
     lines = preset.style(0)[3]
     assert lines.silhouette_width_scale > lines.boundary_width_scale > lines.crease_width_scale
+
+
+def test_a_line_style_copied_pickled_or_replaced_draws_as_its_fields_say(
+    gpu: ue.AdapterInfo,
+) -> None:
+    # The core reads the native style a LineStyle keeps, not its fields: each way of making
+    # a style must make that anew.
+    style = ue.LineStyle(stroke_width_px=5.0, ink=(0.2, 0.1, 0.4), crease_angle_deg=30.0)
+    renderer = ue.Renderer(*SMALL, coherent=False)
+
+    def strokes(lines: ue.LineStyle) -> tuple[ue.Stroke, ...]:
+        return renderer.render_frame(cube_scene(lines=lines), cube_camera()).strokes
+
+    drawn = strokes(style)
+    assert drawn and {s.width_px for s in drawn} == {5.0}
+    for copy in (pickle.loads(pickle.dumps(style)), copy_module.deepcopy(style)):
+        assert copy == style
+        assert strokes(copy) == drawn
+    narrow = strokes(dataclasses.replace(style, stroke_width_px=2.0))
+    assert [s.points.tolist() for s in narrow] == [s.points.tolist() for s in drawn]
+    assert {s.width_px for s in narrow} == {2.0}
+    assert strokes(dataclasses.replace(style, silhouettes=False)) != drawn

@@ -3,7 +3,7 @@
 Styles and scene objects cross as the Python package's own frozen dataclasses, read by
 attribute name; scenes, cameras and renderer options as small dicts read by key
 (``Scene._native``, ``Camera._native``, ``renderer._options``); arrays as C-contiguous numpy
-arrays; user images as native ``Image`` values built once.
+arrays; user images and line styles as native ``Image`` and ``LineStyle`` values built once.
 """
 
 from collections.abc import Sequence
@@ -14,6 +14,7 @@ import numpy.typing as npt
 
 __all__ = [
     "Image",
+    "Polylines",
     "analyse",
     "important_edges",
     "link",
@@ -31,7 +32,7 @@ __all__ = [
     "Renderer",
     "scene_bounds",
     "validate_colour_style",
-    "validate_line_style",
+    "LineStyle",
     "validate_scene",
     "validate_transform",
     "Mesh",
@@ -124,6 +125,14 @@ origin, (m,) float32 brush coordinate per edge, (m,) uint8 kind flags per edge, 
 False for a hidden line, (k,) float32 width factor per point, empty when it does not vary,
 the stroke's kind flag by most of its edges, 0 for none)."""
 
+@final
+class Polylines:
+    """A rendered frame's polylines, kept native until they are asked for."""
+
+    def __len__(self) -> int: ...
+    def tuples(self) -> list[_PolylineOut]:
+        """The polylines as the analysis functions give them."""
+
 _Timings = list[tuple[str, float]]
 """(stage, milliseconds) in pipeline order."""
 
@@ -213,7 +222,7 @@ class Renderer:
     ) -> tuple[
         npt.NDArray[np.uint8],
         npt.NDArray[np.uint32] | None,
-        list[_PolylineOut],
+        Polylines,
         _Timings,
     ]:
         """Renders one frame of a scene description seen by a camera description."""
@@ -226,7 +235,7 @@ class Renderer:
     ) -> tuple[
         npt.NDArray[np.uint8],
         npt.NDArray[np.uint32] | None,
-        list[_PolylineOut],
+        Polylines,
         _Timings,
     ]:
         """One frame of a sequence, the next one (the same scene seen by `next_camera`)
@@ -245,8 +254,13 @@ def validate_render_options(options: _Options) -> None:
 def validate_colour_style(colour: _RGB, fill: _Fill, noise: _Noise) -> None:
     """Checks a colour-block description, raising ValueError naming the first bad field."""
 
-def validate_line_style(lines: _LineStyle) -> None:
-    """Checks a keyblock description, raising ValueError naming the first bad field."""
+@final
+class LineStyle:
+    """A ``ukiyoe.LineStyle`` converted and checked once (``ukiyoe.LineStyle._native``): a
+    frame reads it rather than the style's fields."""
+
+    def __new__(cls, lines: _LineStyle) -> LineStyle:
+        """Converts a keyblock description, raising ValueError naming the first bad field."""
 
 def validate_transform(rows: Sequence[float]) -> None:
     """Checks an object transform (16 floats, row-major): ValueError unless finite and

@@ -249,7 +249,7 @@ def _frame(scene: Scene, native: tuple[Any, Any, Any, Any]) -> Frame:
     styles = [obj.lines for obj in scene.objects]
     return Frame._with_strokes_later(
         _readonly(image),
-        lambda: _strokes(styles, polylines),
+        lambda: _strokes(styles, polylines.tuples()),
         dict(timings),
         None if ids is None else _readonly(ids),
     )

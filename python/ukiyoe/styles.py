@@ -388,7 +388,17 @@ class LineStyle:
             _set(self, name, _flag(name, getattr(self, name)))
         if self.brush is not None:
             _set(self, "brush", _texture("brush", self.brush))
-        _ukiyoe.validate_line_style(self)
+        # Checked by the core, which keeps the converted style for every frame to read.
+        _set(self, "_native", _ukiyoe.LineStyle(self))
+
+    def __getstate__(self) -> dict[str, Any]:
+        # The native style is made again from the fields, not pickled.
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        for name, value in state.items():
+            _set(self, name, value)
+        _set(self, "_native", _ukiyoe.LineStyle(self))
 
 
 # Pigments of Edo-period prints: Prussian blue, vermilion, ochre, sage, safflower pink, sumi grey.

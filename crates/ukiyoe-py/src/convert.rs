@@ -21,6 +21,7 @@ use crate::arrays::rows_array;
 use crate::error::core_error;
 use crate::image::PyImage;
 use crate::mesh::PyMesh;
+use crate::scene::PyLineStyle;
 
 /// A camera, by name: `ukiyoe.Camera._native` gives a dict of `eye`, `target`, `up`,
 /// `orthographic`, `size` (fov_y_deg or height), `near` and `far`.
@@ -421,6 +422,13 @@ struct MeshDesc<'py> {
     mesh: Bound<'py, PyMesh>,
 }
 
+/// A `ukiyoe.LineStyle`, by the native style it holds.
+#[derive(FromPyObject)]
+struct LineStyleDesc<'py> {
+    #[pyo3(attribute("_native"))]
+    style: Bound<'py, PyLineStyle>,
+}
+
 /// A `ukiyoe.SceneObject`, by its attributes (its transform comes beside it, composed for
 /// the frame's origin).
 #[derive(FromPyObject)]
@@ -434,7 +442,7 @@ struct ObjectDesc<'py> {
     #[pyo3(attribute)]
     noise: NoiseDesc,
     #[pyo3(attribute)]
-    lines: LineDesc<'py>,
+    lines: LineStyleDesc<'py>,
     #[pyo3(attribute)]
     visible: bool,
 }
@@ -465,7 +473,7 @@ impl SceneDesc<'_> {
                     fill: object.fill.into_core(),
                     noise: object.noise.into_core(),
                 },
-                lines: object.lines.into_core(),
+                lines: object.lines.style.get().style(),
                 visible: object.visible,
             })
             .collect();
@@ -531,6 +539,31 @@ pub fn polylines_out<'py>(
             ))
         })
         .collect()
+}
+
+/// A frame's polylines, kept native until Python first asks for them: a frame wanted only
+/// for its image never turns thousands of them into arrays.
+#[pyclass(name = "Polylines", module = "ukiyoe._ukiyoe", frozen)]
+pub struct PyPolylines {
+    polylines: Vec<Polyline>,
+}
+
+impl PyPolylines {
+    pub fn new(polylines: Vec<Polyline>) -> Self {
+        Self { polylines }
+    }
+}
+
+#[pymethods]
+impl PyPolylines {
+    fn __len__(&self) -> usize {
+        self.polylines.len()
+    }
+
+    /// The polylines as the analysis functions give them (see [`polylines_out`]).
+    fn tuples<'py>(&self, py: Python<'py>) -> PyResult<Vec<PolylineOut<'py>>> {
+        polylines_out(py, &self.polylines)
+    }
 }
 
 /// Stage timings as (stage, milliseconds), in pipeline order.

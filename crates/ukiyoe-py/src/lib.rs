@@ -24,6 +24,8 @@ mod _ukiyoe {
     #[pymodule_export]
     use super::coherence::coherence;
     #[pymodule_export]
+    use super::convert::PyPolylines;
+    #[pymodule_export]
     use super::error::_raise_for_test;
     #[pymodule_export]
     use super::image::PyImage;
@@ -33,8 +35,7 @@ mod _ukiyoe {
     use super::renderer::{list_adapters, validate_render_options, PyRenderer};
     #[pymodule_export]
     use super::scene::{
-        scene_bounds, validate_colour_style, validate_line_style, validate_scene,
-        validate_transform,
+        scene_bounds, validate_colour_style, validate_scene, validate_transform, PyLineStyle,
     };
     #[pymodule_export]
     use super::viewer::show;

@@ -9,7 +9,7 @@ use ukiyoe_core::render::Renderer;
 use ukiyoe_core::style::Rgb;
 
 use crate::arrays::{id_array, rgba_array};
-use crate::convert::{polylines_out, timings_out, CameraDesc, PolylineOut, SceneDesc, TimingsOut};
+use crate::convert::{timings_out, CameraDesc, PyPolylines, SceneDesc, TimingsOut};
 use crate::error::{guard, BindResult};
 
 /// Renderer options, by name: `ukiyoe.renderer` gives a dict of `width`, `height`,
@@ -61,7 +61,7 @@ type AdapterOut = (String, String, String, String, String, u32, u64);
 type FrameOut<'py> = (
     Bound<'py, PyArray3<u8>>,
     Option<Bound<'py, PyArray2<u32>>>,
-    Vec<PolylineOut<'py>>,
+    Bound<'py, PyPolylines>,
     TimingsOut,
 );
 
@@ -208,7 +208,7 @@ fn frame_out(py: Python<'_>, frame: Frame) -> PyResult<FrameOut<'_>> {
     Ok((
         rgba_array(py, frame.width, frame.height, frame.image)?,
         frame.ids.map(|ids| id_array(py, ids)).transpose()?,
-        polylines_out(py, &frame.polylines)?,
+        Bound::new(py, PyPolylines::new(frame.polylines))?,
         timings_out(&frame.timings),
     ))
 }

@@ -1,7 +1,7 @@
 //! Styles and scenes: validation through the core.
 
 use pyo3::prelude::*;
-use ukiyoe_core::style::{ColourStyle, Rgb};
+use ukiyoe_core::style::{ColourStyle, LineStyle, Rgb};
 
 use crate::arrays::vec3_out;
 use crate::convert::{mat4_from_rows, FillDesc, LineDesc, NoiseDesc, SceneDesc};
@@ -19,11 +19,29 @@ pub fn validate_colour_style(colour: Rgb, fill: FillDesc, noise: NoiseDesc) -> P
     Ok(guard(|| style.validate())?)
 }
 
-/// Checks a ``ukiyoe.LineStyle``, raising ValueError naming the first bad field.
-#[pyfunction]
-pub fn validate_line_style(lines: LineDesc<'_>) -> PyResult<()> {
-    let style = lines.into_core();
-    Ok(guard(|| style.validate())?)
+/// A ``ukiyoe.LineStyle`` converted and checked once: the frozen style holds it, so that a
+/// frame reads one attribute of each object's keyblock rather than its 33 fields.
+#[pyclass(name = "LineStyle", module = "ukiyoe._ukiyoe", frozen)]
+pub struct PyLineStyle {
+    style: LineStyle,
+}
+
+impl PyLineStyle {
+    /// The core style; a brush image's pixels are shared, not copied.
+    pub fn style(&self) -> LineStyle {
+        self.style.clone()
+    }
+}
+
+#[pymethods]
+impl PyLineStyle {
+    /// Converts a ``ukiyoe.LineStyle``, raising ValueError naming the first bad field.
+    #[new]
+    fn new(lines: LineDesc<'_>) -> PyResult<Self> {
+        let style = lines.into_core();
+        guard(|| style.validate())?;
+        Ok(Self { style })
+    }
 }
 
 /// Checks an object transform (16 floats, row-major), raising ValueError when it is not
