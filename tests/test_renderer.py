@@ -57,7 +57,10 @@ def test_frame_round_trip(renderer: ue.Renderer) -> None:
         assert stroke.ink == lines.ink
         assert stroke.points.dtype == np.float32 and stroke.points.shape[1] == 2
         assert stroke.edges.dtype == np.uint32 and len(stroke.edges) >= 1
-        assert not stroke.points.flags.writeable
+        arrays = (stroke.points, stroke.edges, stroke.edge_arc_px, stroke.edge_kinds)
+        assert not any(a.flags.writeable for a in arrays)
+        with pytest.raises(ValueError, match="read-only"):
+            stroke.edges[0] = 0
         assert (stroke.points >= 0).all()
         assert (stroke.points[:, 0] <= width).all() and (stroke.points[:, 1] <= height).all()
     # Each edge is in at most one stroke.

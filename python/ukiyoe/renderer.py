@@ -273,17 +273,21 @@ def strokes_from(scene: Scene, polylines: list[NativePolyline]) -> tuple[Stroke,
 
 
 def _strokes(styles: list[LineStyle], polylines: list[NativePolyline]) -> tuple[Stroke, ...]:
-    """:func:`strokes_from` with each object's line style, by object index."""
+    """:func:`strokes_from` with each object's line style, by object index. The native
+    arrays come read-only."""
     strokes = []
-    # Per object: whether its style inks or scales some kind of line apart (looked up once).
-    apart: dict[int, bool] = {}
+    # A visible stroke's ink and width scale, by object and kind (looked up once each).
+    looks: dict[tuple[int, int], tuple[RGB, float]] = {}
     for obj, points, edges, stroke_id, origin, arcs, kinds, visible, factors, kind in polylines:
         lines = styles[obj]
-        if obj not in apart:
-            apart[obj] = _kinds_apart(lines)
-        ink, scale = (
-            _ink_and_width_scale(lines, kind) if apart[obj] else (cast(RGB, lines.ink), 1.0)
-        )
+        look = looks.get((obj, kind))
+        if look is None:
+            look = looks[obj, kind] = (
+                _ink_and_width_scale(lines, kind)
+                if _kinds_apart(lines)
+                else (cast(RGB, lines.ink), 1.0)
+            )
+        ink, scale = look
         dash, opacity = None, 1.0
         if not visible:
             ink = cast(RGB, lines.ink if lines.hidden_ink is None else lines.hidden_ink)
@@ -292,22 +296,22 @@ def _strokes(styles: list[LineStyle], polylines: list[NativePolyline]) -> tuple[
         width = lines.stroke_width_px * scale
         widths = None
         if len(factors):
-            widths = _readonly((factors * np.float32(width)).astype(np.float32))
+            widths = _readonly(factors * np.float32(width))
         taper = None
         if visible and lines.brush is None:
             taper = (lines.taper_start_px, lines.taper_end_px)
         strokes.append(
             Stroke(
                 obj,
-                _readonly(points),
-                _readonly(edges),
+                points,
+                edges,
                 width,
                 ink,
-                int(stroke_id),
-                float(origin),
-                _readonly(arcs),
-                _readonly(kinds),
-                bool(visible),
+                stroke_id,
+                origin,
+                arcs,
+                kinds,
+                visible,
                 dash,
                 opacity,
                 widths,

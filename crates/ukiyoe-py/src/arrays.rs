@@ -2,8 +2,12 @@
 //! so every other binding module converts through one place.
 
 use glam::Vec3;
-use numpy::ndarray::{Array2, Array3};
-use numpy::{Element, IntoPyArray, PyArray2, PyArray3, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::ndarray::{Array2, Array3, Dimension};
+use numpy::npyffi::objects::_PyArray_GET_ITEM_DATA;
+use numpy::npyffi::NPY_ARRAY_WRITEABLE;
+use numpy::{
+    Element, IntoPyArray, PyArray, PyArray2, PyArray3, PyReadonlyArray2, PyUntypedArrayMethods,
+};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use ukiyoe_core::scan::IdImage;
@@ -70,6 +74,21 @@ pub fn rows_array<'py, T: Element + Clone, const DIMS: usize>(
     let array = Array2::from_shape_vec((flat.len() / DIMS, DIMS), flat.to_vec())
         .map_err(|e| internal(format!("array of {DIMS}-rows: {e}")))?;
     Ok(array.into_pyarray(py))
+}
+
+/// A new `array` made read-only, as the Python package hands out every array it returns:
+/// here it costs clearing a flag, there a `setflags` call per array (four for every stroke of
+/// every frame), and the numpy crate's own `make_nonwriteable` goes through its borrow
+/// tracking, which costs as much.
+pub fn read_only<'py, T: Element, D: Dimension>(
+    array: Bound<'py, PyArray<T, D>>,
+) -> Bound<'py, PyArray<T, D>> {
+    // SAFETY: `array` is attached to this thread and new, so nothing borrows it mutably; only
+    // its writeable flag changes, as numpy's PyArray_CLEARFLAGS does.
+    unsafe {
+        (*_PyArray_GET_ITEM_DATA(array.as_array_ptr())).flags &= !NPY_ARRAY_WRITEABLE;
+    }
+    array
 }
 
 /// A point as a plain array.

@@ -17,7 +17,7 @@ use ukiyoe_core::style::{
 };
 use ukiyoe_core::{Error, Result};
 
-use crate::arrays::rows_array;
+use crate::arrays::{read_only, rows_array};
 use crate::error::core_error;
 use crate::image::PyImage;
 use crate::mesh::PyMesh;
@@ -498,7 +498,7 @@ pub fn mat4_from_rows(rows: [f32; 16]) -> Mat4 {
     Mat4::from_cols_array(&rows).transpose()
 }
 
-/// One polyline: (object index, (k, 2) float32 points, (m,) uint32 global edge ids, stroke
+/// One polyline, its arrays read-only: (object index, (k, 2) float32 points, (m,) uint32 global edge ids, stroke
 /// id, brush origin in pixels, (m,) float32 brush coordinate of each edge's start, (m,) uint8
 /// kind flags of each edge, whether it is visible (false for a hidden line), (k,) float32
 /// width factor of each point for its depth, empty when the width does not vary, and the
@@ -527,14 +527,14 @@ pub fn polylines_out<'py>(
             let points = rows_array::<f32, 2>(py, bytemuck::cast_slice::<Vec2, f32>(&p.points))?;
             Ok((
                 p.object,
-                points,
-                PyArray1::from_slice(py, &p.edges),
+                read_only(points),
+                read_only(PyArray1::from_slice(py, &p.edges)),
                 p.id,
                 p.arc_origin_px,
-                PyArray1::from_slice(py, &p.edge_arc_px),
-                PyArray1::from_slice(py, &p.edge_kinds),
+                read_only(PyArray1::from_slice(py, &p.edge_arc_px)),
+                read_only(PyArray1::from_slice(py, &p.edge_kinds)),
                 !p.hidden,
-                PyArray1::from_slice(py, &p.width_factors),
+                read_only(PyArray1::from_slice(py, &p.width_factors)),
                 dominant_kind(&p.edge_kinds),
             ))
         })
