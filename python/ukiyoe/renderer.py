@@ -62,8 +62,10 @@ class Renderer:
     """Renders scenes to ``width`` x ``height`` images.
 
     ``reference_scale`` ([0.25, 2]) sizes the reference (edge id) image relative to the
-    output: smaller is faster, larger finds lines more precisely. ``paper`` draws washi paper
-    under everything; elsewhere the ``background`` colour shows. ``depth_bias`` (steps of
+    output: larger finds lines more precisely, smaller reads back and scans fewer pixels. At
+    1 the meshes are rasterised once a frame (at other scales twice), which on a CPU driver
+    such as lavapipe makes 1 the fastest for meshes of many triangles. ``paper`` draws washi
+    paper under everything; elsewhere the ``background`` colour shows. ``depth_bias`` (steps of
     the depth format) and ``depth_bias_slope`` (times a face's depth change per pixel) push
     meshes back in the depth the edges are tested against, so their own edges are not hidden
     by them; the colour blocks keep exact depth.

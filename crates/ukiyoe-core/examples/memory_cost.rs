@@ -12,7 +12,8 @@
 //! ```
 //!
 //! `STEP_DEG` is the orbit's step (0.25° by default); 0 renders one still view 12 times, as a
-//! viewer does while nobody moves it.
+//! viewer does while nobody moves it. `MODEL` `boxes-N` is N boxes sharing one mesh on a grid,
+//! as the scaling study's objects series (`ukiyoe bench --scaling`).
 
 #[path = "../benches/models/mod.rs"]
 #[allow(dead_code)]
@@ -21,14 +22,17 @@ mod models;
 mod raster;
 
 use std::hint::black_box;
+use std::sync::Arc;
 
-use models::{framed, grid, load, orbit_camera};
+use glam::{Mat4, Vec3};
+use models::{framed, grid, load, orbit_camera, support};
 use ukiyoe_core::camera::{Camera, PixelGrid};
 use ukiyoe_core::frame::Timings;
 use ukiyoe_core::lines::{analyse, scene_important_edges, ObjectEdges};
 use ukiyoe_core::memory::ChainMemory;
+use ukiyoe_core::mesh::Mesh;
 use ukiyoe_core::scan::IdImage;
-use ukiyoe_core::scene::Scene;
+use ukiyoe_core::scene::{Object, Scene};
 
 const FRAMES: usize = 12;
 
@@ -52,6 +56,28 @@ fn analyse_frame(scene: &Scene, f: &Frame, output: PixelGrid, memory: Option<&mu
     black_box(art.expect("valid frame"));
 }
 
+/// `count` unit boxes sharing one mesh, 1.6 apart on a cubic grid.
+fn boxes(count: usize) -> Scene {
+    let mesh: Arc<Mesh> = support::cuboid(Vec3::splat(0.5));
+    let side = (count as f64).cbrt().ceil() as usize;
+    let objects = (0..count)
+        .map(|k| {
+            let cell = Vec3::new(
+                (k / (side * side)) as f32,
+                ((k / side) % side) as f32,
+                (k % side) as f32,
+            );
+            let mut object = Object::new(Arc::clone(&mesh));
+            object.transform = Mat4::from_translation(cell * 1.6);
+            object
+        })
+        .collect();
+    Scene {
+        objects,
+        lights: vec![],
+    }
+}
+
 #[inline(never)]
 fn analyse_stateless(scene: &Scene, f: &Frame, output: PixelGrid) {
     analyse_frame(scene, f, output, None);
@@ -68,10 +94,15 @@ fn main() {
         .nth(2)
         .map_or(0.25, |a| a.parse().expect("a step in degrees"));
     let output = grid(1280, 720);
-    let Some(mesh) = load(&name) else {
-        std::process::exit(1);
+    let scene = match name.strip_prefix("boxes-") {
+        Some(count) => boxes(count.parse().expect("boxes-N with N a count")),
+        None => {
+            let Some(mesh) = load(&name) else {
+                std::process::exit(1);
+            };
+            framed(mesh, output).0
+        }
     };
-    let (scene, _) = framed(mesh, output);
     let frames: Vec<Frame> = (0..FRAMES)
         .map(|i| {
             let camera = orbit_camera(&scene, 30.0 + i as f32 * step_deg, output);

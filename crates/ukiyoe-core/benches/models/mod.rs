@@ -3,7 +3,7 @@
 //! and framing are `tests/support`, shared with the tests and examples.
 
 #[path = "../../tests/support/mod.rs"]
-mod support;
+pub mod support;
 
 use std::sync::Arc;
 use std::time::Duration;
