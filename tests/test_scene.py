@@ -197,3 +197,53 @@ def test_shared_teapot_loads_with_the_papers_triangle_count() -> None:
     assert teapot.mesh.triangle_count + teapot.mesh.dropped_degenerate == 6320
     (edges,) = scene.important_edges(ue.Camera.fit(scene))
     assert (edges.kinds & ue.ObjectEdges.BOUNDARY).any()  # open at the lid and spout
+
+
+def test_a_frame_draws_what_each_object_is_now_however_often_it_was_drawn(
+    renderer: ue.Renderer,
+) -> None:
+    # The core reads a native copy of each object's mesh and styles, kept between frames:
+    # setting any of them must reach the next frame, as if the object were new.
+    scene = cube_scene()
+    camera = cube_camera()
+    obj = scene.objects[0]
+
+    def drawn() -> tuple[np.ndarray, tuple[ue.Stroke, ...]]:
+        renderer.reset()
+        frame = renderer.render_frame(scene, camera)
+        return frame.image, frame.strokes
+
+    def fresh() -> tuple[np.ndarray, tuple[ue.Stroke, ...]]:
+        copy = ue.Scene()
+        copy.add_mesh(
+            obj.mesh,
+            colour=obj.colour,
+            fill=obj.fill,
+            noise=obj.noise,
+            lines=obj.lines,
+            transform=obj.transform,
+            visible=obj.visible,
+        )
+        copy.lights = list(scene.lights)
+        renderer.reset()
+        frame = renderer.render_frame(copy, camera)
+        return frame.image, frame.strokes
+
+    first_image, first_strokes = drawn()
+    changes = [
+        ("lines", ue.LineStyle(stroke_width_px=6.0, ink=(0.6, 0.1, 0.1))),
+        ("colour", (0.2, 0.6, 0.3)),
+        ("fill", ue.Bokashi2()),
+        ("noise", ue.Noise(strength=0.0)),
+        ("mesh", ue.Mesh(*cube_arrays(1.5))),
+        ("transform", np.diag([1.0, 2.0, 1.0, 1.0])),
+        ("visible", False),
+    ]
+    for name, value in changes:
+        setattr(obj, name, value)
+        image, strokes = drawn()
+        expected_image, expected_strokes = fresh()
+        assert np.array_equal(image, expected_image), name
+        assert strokes == expected_strokes, name
+    assert not np.array_equal(image, first_image) and strokes != first_strokes
+    assert strokes == ()

@@ -33,6 +33,7 @@ __all__ = [
     "scene_bounds",
     "validate_colour_style",
     "LineStyle",
+    "SceneObject",
     "validate_scene",
     "validate_transform",
     "Mesh",
@@ -100,12 +101,18 @@ _SceneObject = object
 """A ``ukiyoe.SceneObject``, read by its attributes (``mesh``, ``colour``, ``fill``,
 ``noise``, ``lines``, ``visible``)."""
 
+@final
+class SceneObject:
+    """A ``ukiyoe.SceneObject``'s mesh and styles converted once (``SceneObject._core``)."""
+
+    def __new__(cls, obj: _SceneObject) -> SceneObject: ...
+
 class _SceneDesc(TypedDict):
     """A scene, by name (``ukiyoe.Scene._native``): each object beside the 16 floats of its
     row-major object-to-world matrix for the frame, each light as (position, strength), the
     strength None for full strength at the centre of the visible objects."""
 
-    objects: list[tuple[_SceneObject, tuple[float, ...]]]
+    objects: list[tuple[SceneObject, tuple[float, ...]]]
     lights: list[tuple[_Vec3, float | None]]
 
 _PolylineOut = tuple[

@@ -463,7 +463,18 @@ class SceneObject:
     Attributes may be changed between frames; each is checked when set.
     """
 
-    __slots__ = ("mesh", "transform", "colour", "fill", "noise", "lines", "visible", "name")
+    __slots__ = (
+        "mesh",
+        "transform",
+        "colour",
+        "fill",
+        "noise",
+        "lines",
+        "visible",
+        "name",
+        "_core",
+        "_rows",
+    )
 
     mesh: Mesh
     transform: np.ndarray
@@ -512,6 +523,11 @@ class SceneObject:
         elif name == "name":
             value = str(value)
         object.__setattr__(self, name, value)
+        # What the core reads each frame, kept until what it is made of changes.
+        if name == "transform":
+            object.__setattr__(self, "_rows", _matrix_rows(value))
+        elif name != "name":
+            object.__setattr__(self, "_core", None)
 
     def _world_centre(self) -> np.ndarray:
         """The mesh's centre in world units, float64."""
@@ -519,16 +535,20 @@ class SceneObject:
 
     def _native(
         self, origin: np.ndarray, at_world_origin: bool
-    ) -> tuple[SceneObject, tuple[float, ...]]:
-        """The object as the native module takes it: itself (read by attribute) and its
-        transform composed in float64 relative to the frame's origin (``at_world_origin``
-        when that is the world origin), so the core's f32 matrix holds only what is near (the
-        mesh's own offset and the object's place cancel the origin)."""
-        if not at_world_origin or self.mesh._re_centred:
-            placed = _shifted(-origin) @ self.transform @ _shifted(self.mesh._offset)
-        else:
-            placed = self.transform
-        return (self, _matrix_rows(placed))
+    ) -> tuple[_ukiyoe.SceneObject, tuple[float, ...]]:
+        """The object as the native module takes it: its mesh and styles converted (once, until
+        one of them is set again) and its transform composed in float64 relative to the
+        frame's origin (``at_world_origin`` when that is the world origin), so the core's f32
+        matrix holds only what is near (the mesh's own offset and the object's place cancel
+        the origin)."""
+        core = self._core
+        if core is None:
+            core = _ukiyoe.SceneObject(self)
+            object.__setattr__(self, "_core", core)
+        if at_world_origin and not self.mesh._re_centred:
+            return (core, self._rows)
+        placed = _shifted(-origin) @ self.transform @ _shifted(self.mesh._offset)
+        return (core, _matrix_rows(placed))
 
     def __repr__(self) -> str:
         label = f"{self.name!r}, " if self.name else ""
@@ -710,7 +730,9 @@ class Scene:
             for obj, offset, ids, kinds in edges
         ]
 
-    def _native_objects(self, origin: np.ndarray) -> list[tuple[SceneObject, tuple[float, ...]]]:
+    def _native_objects(
+        self, origin: np.ndarray
+    ) -> list[tuple[_ukiyoe.SceneObject, tuple[float, ...]]]:
         at_world_origin = not origin.any()
         return [obj._native(origin, at_world_origin) for obj in self.objects]
 

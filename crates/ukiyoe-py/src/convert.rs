@@ -21,7 +21,7 @@ use crate::arrays::{read_only, rows_array};
 use crate::error::core_error;
 use crate::image::PyImage;
 use crate::mesh::PyMesh;
-use crate::scene::PyLineStyle;
+use crate::scene::{PyLineStyle, PySceneObject};
 
 /// A camera, by name: `ukiyoe.Camera._native` gives a dict of `eye`, `target`, `up`,
 /// `orthographic`, `size` (fov_y_deg or height), `near` and `far`.
@@ -432,7 +432,7 @@ struct LineStyleDesc<'py> {
 /// A `ukiyoe.SceneObject`, by its attributes (its transform comes beside it, composed for
 /// the frame's origin).
 #[derive(FromPyObject)]
-struct ObjectDesc<'py> {
+pub struct ObjectDesc<'py> {
     #[pyo3(attribute)]
     mesh: MeshDesc<'py>,
     #[pyo3(attribute)]
@@ -447,14 +447,31 @@ struct ObjectDesc<'py> {
     visible: bool,
 }
 
+impl ObjectDesc<'_> {
+    /// The core object at the origin (the transform is the frame's to give).
+    pub fn into_core(self) -> Object {
+        Object {
+            mesh: self.mesh.mesh.get().shared(),
+            transform: Mat4::IDENTITY,
+            colour: ColourStyle {
+                colour: self.colour,
+                fill: self.fill.into_core(),
+                noise: self.noise.into_core(),
+            },
+            lines: self.lines.style.get().style(),
+            visible: self.visible,
+        }
+    }
+}
+
 /// A scene, by name: `ukiyoe.Scene._native` gives a dict of `objects`, each a
-/// (`SceneObject`, 16 floats of its object → world matrix in row-major order), and `lights`,
-/// each (position, strength), the strength None for full strength at the centre of the
-/// visible objects.
+/// (`SceneObject._core`, the native copy of its mesh and styles; 16 floats of its object →
+/// world matrix in row-major order), and `lights`, each (position, strength), the strength
+/// None for full strength at the centre of the visible objects.
 #[derive(FromPyObject)]
 pub struct SceneDesc<'py> {
     #[pyo3(item)]
-    objects: Vec<(ObjectDesc<'py>, [f32; 16])>,
+    objects: Vec<(Bound<'py, PySceneObject>, [f32; 16])>,
     #[pyo3(item)]
     lights: Vec<([f32; 3], Option<f32>)>,
 }
@@ -466,15 +483,8 @@ impl SceneDesc<'_> {
             .objects
             .into_iter()
             .map(|(object, rows)| Object {
-                mesh: object.mesh.mesh.get().shared(),
                 transform: mat4_from_rows(rows),
-                colour: ColourStyle {
-                    colour: object.colour,
-                    fill: object.fill.into_core(),
-                    noise: object.noise.into_core(),
-                },
-                lines: object.lines.style.get().style(),
-                visible: object.visible,
+                ..object.get().object().clone()
             })
             .collect();
         let mut scene = Scene {

@@ -36,6 +36,7 @@ mod _ukiyoe {
     #[pymodule_export]
     use super::scene::{
         scene_bounds, validate_colour_style, validate_scene, validate_transform, PyLineStyle,
+        PySceneObject,
     };
     #[pymodule_export]
     use super::viewer::show;

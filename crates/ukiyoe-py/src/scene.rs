@@ -1,10 +1,11 @@
 //! Styles and scenes: validation through the core.
 
 use pyo3::prelude::*;
+use ukiyoe_core::scene::Object;
 use ukiyoe_core::style::{ColourStyle, LineStyle, Rgb};
 
 use crate::arrays::vec3_out;
-use crate::convert::{mat4_from_rows, FillDesc, LineDesc, NoiseDesc, SceneDesc};
+use crate::convert::{mat4_from_rows, FillDesc, LineDesc, NoiseDesc, ObjectDesc, SceneDesc};
 use crate::error::guard;
 
 /// Checks a colour block (an object colour, a ``ukiyoe`` fill and its ``Noise``), raising
@@ -17,6 +18,30 @@ pub fn validate_colour_style(colour: Rgb, fill: FillDesc, noise: NoiseDesc) -> P
         noise: noise.into_core(),
     };
     Ok(guard(|| style.validate())?)
+}
+
+/// A ``ukiyoe.SceneObject``'s mesh and styles converted once (``SceneObject._core``, made
+/// again when one of them is set): a frame reads this rather than each object's attributes.
+#[pyclass(name = "SceneObject", module = "ukiyoe._ukiyoe", frozen)]
+pub struct PySceneObject {
+    object: Object,
+}
+
+impl PySceneObject {
+    /// The core object, at the origin.
+    pub fn object(&self) -> &Object {
+        &self.object
+    }
+}
+
+#[pymethods]
+impl PySceneObject {
+    #[new]
+    fn new(object: ObjectDesc<'_>) -> Self {
+        Self {
+            object: object.into_core(),
+        }
+    }
 }
 
 /// A ``ukiyoe.LineStyle`` converted and checked once: the frozen style holds it, so that a
