@@ -8,7 +8,7 @@ use super::bindings::Layouts;
 use super::context::RenderContext;
 use super::meshes::POSITION_LAYOUT;
 use super::pipelines::{
-    build_pipeline, output_constants, target, triangles, FormatPipelines, PipelineKey,
+    build_pipeline, output_constants, target, triangles, BoundState, FormatPipelines, PipelineKey,
     PipelineParts, SceneDraw,
 };
 use super::reference::{biased_depth_target, depth_stencil};
@@ -110,6 +110,7 @@ impl ColourPass {
         };
         let bindings = draw.bindings;
         pass.set_bind_group(0, &bindings.frame, &[]);
+        let mut bound = BoundState::default();
         for (index, object, mesh) in draw.objects() {
             let pattern = match &object.colour.fill {
                 Fill::Pattern {
@@ -127,10 +128,10 @@ impl ColourPass {
                 cull: mesh.cull,
                 variant: variant_of(&object.colour.fill) + with_depth,
             };
-            pass.set_pipeline(&self.pipelines.get(device, key));
+            bound.pipeline(pass, device, &mut self.pipelines, key);
             pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
-            pass.set_bind_group(2, pattern, &[]);
-            mesh.draw(pass, 0..1);
+            bound.texture(pass, 2, pattern);
+            bound.draw(pass, mesh);
         }
     }
 }

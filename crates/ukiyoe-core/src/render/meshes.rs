@@ -27,8 +27,18 @@ impl GpuMesh {
     /// Draws all the triangles once for each object of `objects` (the instance index is the
     /// object's), positions in vertex buffer slot 0.
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, objects: Range<u32>) {
+        self.bind(pass);
+        self.draw_bound(pass, objects);
+    }
+
+    /// Binds the positions (slot 0) and triangles for [`GpuMesh::draw_bound`].
+    pub fn bind(&self, pass: &mut wgpu::RenderPass<'_>) {
         pass.set_vertex_buffer(0, self.positions.slice(..));
         pass.set_index_buffer(self.triangles.slice(..), wgpu::IndexFormat::Uint32);
+    }
+
+    /// [`GpuMesh::draw`] with this mesh already bound.
+    pub fn draw_bound(&self, pass: &mut wgpu::RenderPass<'_>, objects: Range<u32>) {
         pass.draw_indexed(0..self.index_count, 0, objects);
     }
 }

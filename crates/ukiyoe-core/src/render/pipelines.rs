@@ -262,3 +262,51 @@ impl<'a> SceneDraw<'a> {
         runs
     }
 }
+
+/// What a pass drawing one object at a time has bound, so that each draw sets only what
+/// differs from the draw before: wgpu records and checks every call (about a microsecond each
+/// on a CPU), and thousands of objects can share one mesh, pipeline and texture.
+#[derive(Default)]
+pub(crate) struct BoundState<'a> {
+    pipeline: Option<PipelineKey>,
+    texture: Option<&'a wgpu::BindGroup>,
+    mesh: Option<&'a GpuMesh>,
+}
+
+impl<'a> BoundState<'a> {
+    /// Sets the pipeline of `key`, unless it is set already.
+    pub fn pipeline(
+        &mut self,
+        pass: &mut wgpu::RenderPass<'_>,
+        device: &wgpu::Device,
+        pipelines: &mut FormatPipelines,
+        key: PipelineKey,
+    ) {
+        if self.pipeline != Some(key) {
+            pass.set_pipeline(&pipelines.get(device, key));
+            self.pipeline = Some(key);
+        }
+    }
+
+    /// Binds `group` at `index`, unless it is bound there already (one group index a pass).
+    pub fn texture(
+        &mut self,
+        pass: &mut wgpu::RenderPass<'_>,
+        index: u32,
+        group: &'a wgpu::BindGroup,
+    ) {
+        if self.texture != Some(group) {
+            pass.set_bind_group(index, group, &[]);
+            self.texture = Some(group);
+        }
+    }
+
+    /// Draws `mesh` once, binding its buffers unless they are bound already.
+    pub fn draw(&mut self, pass: &mut wgpu::RenderPass<'_>, mesh: &'a GpuMesh) {
+        if !self.mesh.is_some_and(|m| std::ptr::eq(m, mesh)) {
+            mesh.bind(pass);
+            self.mesh = Some(mesh);
+        }
+        mesh.draw_bound(pass, 0..1);
+    }
+}

@@ -7,7 +7,7 @@ use super::bindings::Layouts;
 use super::context::RenderContext;
 use super::meshes::POSITION_LAYOUT;
 use super::pipelines::{
-    build_pipeline, output_constants, target, triangles, FormatPipelines, PipelineKey,
+    build_pipeline, output_constants, target, triangles, BoundState, FormatPipelines, PipelineKey,
     PipelineParts, SceneDraw,
 };
 use super::reference::depth_stencil;
@@ -57,14 +57,15 @@ impl PlainPass {
     ) {
         let bindings = draw.bindings;
         pass.set_bind_group(0, &bindings.frame, &[]);
+        let mut bound = BoundState::default();
         for (index, _, mesh) in draw.objects() {
             let key = PipelineKey {
                 cull: mesh.cull,
                 ..PipelineKey::plain(format)
             };
-            pass.set_pipeline(&self.pipelines.get(device, key));
+            bound.pipeline(pass, device, &mut self.pipelines, key);
             pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
-            mesh.draw(pass, 0..1);
+            bound.draw(pass, mesh);
         }
     }
 }

@@ -158,6 +158,60 @@ fn objects_sharing_a_mesh_draw_as_objects_with_their_own_meshes() {
     assert!(plain_instanced == r.render_plain(&separate, &camera).unwrap());
 }
 
+/// Objects drawn one after another set only the pipeline, texture and mesh that differ from the
+/// object before: each object of a row with alternating fills shows in the full frame exactly
+/// as it does when drawn alone.
+#[test]
+fn each_object_draws_its_own_fill_whatever_was_drawn_before_it() {
+    let Some(mut r) = renderer() else { return };
+    let shared = sphere(12, 24);
+    let pattern = |which: usize| Fill::Pattern {
+        source: PatternSource::Builtin(BuiltinPattern::ALL[which]),
+        ink: [0.6, 0.1, 0.1],
+        scale: 1.0,
+    };
+    let fills = [pattern(0), Fill::Flat, pattern(1), pattern(0), Fill::Flat];
+    let objects: Vec<Object> = fills
+        .iter()
+        .enumerate()
+        .map(|(i, fill)| {
+            let mut o = Object::new(Arc::clone(&shared));
+            o.transform = Mat4::from_translation(Vec3::new(i as f32 * 1.5 - 3.0, 0.0, 0.0))
+                * Mat4::from_scale(Vec3::splat(0.5));
+            o.colour.fill = fill.clone();
+            o.lines.enabled = false;
+            o
+        })
+        .collect();
+    let scene = scene_of(objects);
+    let camera = fit(&scene, 0.0, 0.0);
+    let all = r.render_frame(&scene, &camera, false).unwrap().image;
+    let mut alone = |only: Option<usize>| {
+        let mut s = scene.clone();
+        for (i, o) in s.objects.iter_mut().enumerate() {
+            o.visible = Some(i) == only;
+        }
+        r.render_frame(&s, &camera, false).unwrap().image
+    };
+    let empty = alone(None);
+    let mut shown = 0;
+    for i in 0..fills.len() {
+        let image = alone(Some(i));
+        for (px, ((a, e), f)) in image
+            .chunks_exact(4)
+            .zip(empty.chunks_exact(4))
+            .zip(all.chunks_exact(4))
+            .enumerate()
+        {
+            if a != e {
+                shown += 1;
+                assert_eq!(a, f, "object {i}, pixel {px}");
+            }
+        }
+    }
+    assert!(shown > 1000, "{shown} pixels of objects");
+}
+
 /// A sequence drawn ahead (each next frame's colour blocks and reference pass submitted before
 /// this frame's analysis) gives the frames `render_frame` gives one after another, at reference
 /// scale 1 (one rasterisation) and below; a frame drawn ahead is dropped when the next call asks
