@@ -413,6 +413,20 @@ pub fn analyse(
 ) -> Result<LineArt> {
     scene.validate()?;
     camera.validate()?;
+    analyse_validated(scene, camera, edges, ids, output, memory, timings)
+}
+
+/// [`analyse`] of a scene and camera validated already, as [`scene_important_edges`] does for
+/// the renderer's frame: checking thousands of objects' styles once a frame is enough.
+pub(crate) fn analyse_validated(
+    scene: &Scene,
+    camera: &Camera,
+    edges: &[ObjectEdges],
+    ids: &IdImage,
+    output: PixelGrid,
+    memory: Option<&mut ChainMemory>,
+    timings: &mut Timings,
+) -> Result<LineArt> {
     PixelGrid::output(output.width, output.height)?;
     if edges.len() != scene.objects.len() {
         return Err(Error::param(

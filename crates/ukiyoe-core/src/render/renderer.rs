@@ -426,7 +426,8 @@ impl Renderer {
     ) -> Result<lines::LineArt> {
         let output = self.output_grid();
         let memory = self.coherent.then_some(&mut self.chains);
-        let art = lines::analyse(scene, camera, edges, ids, output, memory, timings)?;
+        // `edges` came from `lines::scene_important_edges`, which validated this scene and camera.
+        let art = lines::analyse_validated(scene, camera, edges, ids, output, memory, timings)?;
         self.draw_strokes(scene, &art.strips, target, timings)?;
         Ok(art)
     }
