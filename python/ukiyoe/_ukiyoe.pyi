@@ -1,9 +1,10 @@
 """Native core of ukiyoe (private: use the ``ukiyoe`` package).
 
-Styles and scene objects cross as the Python package's own frozen dataclasses, read by
-attribute name; scenes, cameras and renderer options as small dicts read by key
-(``Scene._native``, ``Camera._native``, ``renderer._options``); arrays as C-contiguous numpy
-arrays; user images and line styles as native ``Image`` and ``LineStyle`` values built once.
+Styles cross as the Python package's own frozen dataclasses, read by attribute name; scenes,
+cameras and renderer options as small dicts read by key (``Scene._native``,
+``Camera._native``, ``renderer._options``); arrays as C-contiguous numpy arrays; user images,
+line styles and scene objects as native ``Image``, ``LineStyle`` and ``SceneObject`` values
+built once and read by every frame; a frame's polylines as a native ``Polylines``.
 """
 
 from collections.abc import Sequence

@@ -508,12 +508,12 @@ pub fn mat4_from_rows(rows: [f32; 16]) -> Mat4 {
     Mat4::from_cols_array(&rows).transpose()
 }
 
-/// One polyline, its arrays read-only: (object index, (k, 2) float32 points, (m,) uint32 global edge ids, stroke
-/// id, brush origin in pixels, (m,) float32 brush coordinate of each edge's start, (m,) uint8
-/// kind flags of each edge, whether it is visible (false for a hidden line), (k,) float32
-/// width factor of each point for its depth, empty when the width does not vary, and the
-/// stroke's kind flag by most of its edges, 0 for none: Python inks and scales strokes by it,
-/// a per-stroke count that costs more there than here).
+/// One polyline, its arrays read-only: (object index, (k, 2) float32 points, (m,) uint32
+/// global edge ids, stroke id, brush origin in pixels, (m,) float32 brush coordinate of each
+/// edge's start, (m,) uint8 kind flags of each edge, whether it is visible (false for a hidden
+/// line), (k,) float32 width factor of each point for its depth, empty when the width does not
+/// vary, and the stroke's kind flag by most of its edges, 0 for none: Python inks and scales
+/// strokes by it, a per-stroke count that costs more there than here).
 pub type PolylineOut<'py> = (
     u32,
     Bound<'py, PyArray2<f32>>,

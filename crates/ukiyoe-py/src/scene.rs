@@ -1,4 +1,5 @@
-//! Styles and scenes: validation through the core.
+//! Styles and scenes: validation through the core, and the native copies of line styles and
+//! scene objects that every frame reads instead of their Python attributes.
 
 use pyo3::prelude::*;
 use ukiyoe_core::scene::Object;
