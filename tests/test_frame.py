@@ -227,6 +227,11 @@ def test_a_rendered_frame_makes_its_strokes_when_read_with_the_styles_it_was_dra
     assert frame.strokes == expected
     assert frame.strokes is frame.strokes
     assert {(s.ink, s.width_px) for s in frame.strokes} == {((0.1, 0.2, 0.3), 4.0)}
+    # Made without the dataclass's __init__, each stroke still has every field it would give.
+    names = [f.name for f in dataclasses.fields(ue.Stroke)]
+    for stroke in frame.strokes:
+        assert list(vars(stroke)) == names
+        assert dataclasses.replace(stroke) == stroke
 
 
 def test_a_frame_pickles_with_its_strokes(gpu: ue.AdapterInfo) -> None:

@@ -303,26 +303,35 @@ def _strokes(styles: list[LineStyle], polylines: list[NativePolyline]) -> tuple[
         if visible and lines.brush is None:
             taper = (lines.taper_start_px, lines.taper_end_px)
         strokes.append(
-            Stroke(
-                obj,
-                points,
-                edges,
-                width,
-                ink,
-                stroke_id,
-                origin,
-                arcs,
-                kinds,
-                visible,
-                dash,
-                opacity,
-                widths,
-                taper,
-                lines.taper_curve,
-                lines.min_width_px,
+            _stroke_of(
+                object=obj,
+                points=points,
+                edges=edges,
+                width_px=width,
+                ink=ink,
+                id=stroke_id,
+                arc_origin_px=origin,
+                edge_arc_px=arcs,
+                edge_kinds=kinds,
+                visible=visible,
+                dash_px=dash,
+                opacity=opacity,
+                widths_px=widths,
+                taper_px=taper,
+                taper_curve=lines.taper_curve,
+                min_width_px=lines.min_width_px,
             )
         )
     return tuple(strokes)
+
+
+def _stroke_of(**fields: Any) -> Stroke:
+    """A :class:`Stroke` of all its fields, made without the frozen dataclass's ``__init__``,
+    whose ``object.__setattr__`` per field is two thirds of what a stroke costs to make (a
+    frame can make thousands; the fields come checked from the core)."""
+    stroke = object.__new__(Stroke)
+    stroke.__dict__.update(fields)
+    return stroke
 
 
 def _kinds_apart(lines: LineStyle) -> bool:
