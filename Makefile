@@ -56,6 +56,7 @@ bench: build
 	$(VENV)/bin/ukiyoe bench --coherence
 	$(VENV)/bin/ukiyoe bench --tessellation
 	$(VENV)/bin/ukiyoe bench --scaling --plots docs/benchmarks
+	$(VENV)/bin/ukiyoe bench --overhead
 	$(VENV)/bin/ukiyoe bench --batch
 
 # Release artefacts in dist/: an abi3 wheel for CPython >= 3.9 tagged manylinux2014

@@ -535,3 +535,17 @@ def test_atomic_outputs_land_together_or_not_at_all(tmp_path: Path) -> None:
 def test_version() -> None:
     result = _run("--version")
     assert result.returncode == 0 and result.stdout.strip() == f"ukiyoe {ue.__version__}"
+
+
+def test_bench_overhead_splits_a_frame_between_python_the_binding_and_the_core(
+    gpu: ue.AdapterInfo,
+) -> None:
+    from ukiyoe.bench import format_overhead, run_overhead
+
+    results = run_overhead((1, 20), size=(64, 36), frames=2, warmup=1)
+    assert [r.objects for r in results] == [1, 20]
+    assert all(r.describe_ms > 0 and r.frame_ms > 0 and r.render_frame_ms > 0 for r in results)
+    assert results[1].strokes > results[0].strokes > 0
+    table = format_overhead(results).splitlines()
+    assert table[0].split()[:3] == ["objects", "strokes", "describe"]
+    assert table[3].split()[:2] == ["20", str(results[1].strokes)]

@@ -6,10 +6,13 @@ procedural here; the others come from the shared test models when they are prese
 scene reports the median milliseconds of every stage, the frames per second that the median
 total gives, and the ratio of that total to a plain render of the same scene (the cost of
 the ukiyo-e look over drawing the scene at all). The orbit fps are sustained: as many frames
-again, each 1° further round, timed from Python end to end (stroke memory, `Stroke`s and all),
-as the viewer draws them, and the same orbit again through `Renderer.render_frames`, which
-draws each next frame's colour blocks and reference pass while the frame before is analysed
-(as `ukiyoe turntable` does).
+again, each 1° further round, timed from Python end to end (stroke memory and all; the orbit
+reads no `Frame.strokes`, which are made when first read), as the viewer draws them, and the
+same orbit again through `Renderer.render_frames`, which draws each next frame's colour
+blocks and reference pass while the frame before is analysed (as `ukiyoe turntable` does).
+
+``ukiyoe bench --overhead`` (:func:`run_overhead`) times what a frame costs outside the core
+for scenes of many objects.
 """
 
 from __future__ import annotations
@@ -22,7 +25,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from .camera import Camera
+from .demo import boxes
 from .frame import STAGES
 from .renderer import Renderer
 from .scene import Mesh, Scene
@@ -37,6 +43,10 @@ __all__ = [
     "format_table",
     "run_soak",
     "format_soak",
+    "box_grid",
+    "OverheadResult",
+    "run_overhead",
+    "format_overhead",
     "BatchBench",
     "BatchBenchResult",
     "run_batch_bench",
@@ -256,6 +266,113 @@ def format_table(results: Sequence[BenchResult]) -> str:
     return (
         "\n".join(lines) + "\n(median ms per stage; plain = plain render ms; ratio = total / plain)"
     )
+
+
+def box_grid(count: int) -> Scene:
+    """``count`` boxes sharing one mesh, 1.6 apart on a cubic grid, in the EDO preset with the
+    default light: the scenes of many objects that the scaling study and
+    :func:`run_overhead` time."""
+    (positions, faces), _ = boxes()[0]
+    box = Mesh(positions, faces)
+    scene = Scene()
+    side = int(np.ceil(count ** (1 / 3)))
+    for k in range(count):
+        i, j, m = k // (side * side), (k // side) % side, k % side
+        transform = np.eye(4)
+        transform[:3, 3] = (i * 1.6, j * 1.6, m * 1.6)
+        scene.add_mesh(box, transform=transform)
+    Preset.EDO.apply(scene)
+    scene.add_default_light()
+    return scene
+
+
+@dataclass(frozen=True)
+class OverheadResult:
+    """Median milliseconds of a frame of ``objects`` boxes sharing one mesh, outside the core
+    and in it: ``describe`` the scene in Python (``Scene._native``), the ``binding`` (the
+    native call less the core's own ``frame`` total: reading the scene, handing the frame
+    back), making ``Frame.strokes`` when they are first read (``strokes_ms``, ``strokes``
+    of them), and ``render_frame`` as Python sees it with the strokes not read."""
+
+    objects: int
+    strokes: int
+    describe_ms: float
+    binding_ms: float
+    frame_ms: float
+    strokes_ms: float
+    render_frame_ms: float
+
+
+def run_overhead(
+    counts: Sequence[int] = (1, 1000, 5000),
+    *,
+    size: tuple[int, int] = (1280, 720),
+    frames: int = 8,
+    warmup: int = 2,
+) -> list[OverheadResult]:
+    """Times :class:`OverheadResult` for each of ``counts`` boxes of :func:`box_grid`, from
+    the same camera each frame."""
+    from .renderer import _frame
+    from .scene import _native_view
+
+    results = []
+    for count in counts:
+        scene = box_grid(count)
+        renderer = Renderer(*size)
+        camera = Camera.fit(scene, 30.0, 20.0, renderer.aspect)
+        for _ in range(warmup):
+            renderer.render_frame(scene, camera)
+        times: dict[str, list[float]] = {k: [] for k in ("describe", "binding", "frame")}
+        times.update(strokes=[], render_frame=[])
+        strokes = 0
+        for _ in range(frames):
+            start = time.perf_counter()
+            described = _native_view(scene, camera)
+            described_at = time.perf_counter()
+            native = renderer._native.render_frame(*described, False)
+            rendered_at = time.perf_counter()
+            frame = _frame(scene, native)
+            start_strokes = time.perf_counter()
+            strokes = len(frame.strokes)
+            end = time.perf_counter()
+            times["describe"].append((described_at - start) * 1000.0)
+            times["binding"].append((rendered_at - described_at) * 1000.0 - frame.timings["total"])
+            times["frame"].append(frame.timings["total"])
+            times["strokes"].append((end - start_strokes) * 1000.0)
+            start = time.perf_counter()
+            renderer.render_frame(scene, camera)
+            times["render_frame"].append((time.perf_counter() - start) * 1000.0)
+        median = {k: statistics.median(v) for k, v in times.items()}
+        results.append(
+            OverheadResult(
+                objects=count,
+                strokes=strokes,
+                describe_ms=median["describe"],
+                binding_ms=median["binding"],
+                frame_ms=median["frame"],
+                strokes_ms=median["strokes"],
+                render_frame_ms=median["render_frame"],
+            )
+        )
+    return results
+
+
+def format_overhead(results: Sequence[OverheadResult]) -> str:
+    """A plain-text table of :func:`run_overhead`'s results, one row per scene."""
+    header = f"{'objects':>8} {'strokes':>8} {'describe':>9} {'binding':>8} {'frame':>8} "
+    header += f"{'strokes ms':>10} {'render_frame':>12}"
+    lines = [header, "-" * len(header)]
+    for r in results:
+        lines.append(
+            f"{r.objects:>8} {r.strokes:>8} {r.describe_ms:>9.2f} {r.binding_ms:>8.2f} "
+            f"{r.frame_ms:>8.2f} {r.strokes_ms:>10.2f} {r.render_frame_ms:>12.2f}"
+        )
+    lines.append(
+        "(median ms: describe = Scene._native in Python; binding = the native call less the "
+        "core's frame total;\n strokes ms = making Frame.strokes when first read; "
+        "render_frame = as Python sees it, strokes not read)"
+    )
+    return "\n".join(lines)
 
 
 @dataclass(frozen=True)

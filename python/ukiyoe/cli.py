@@ -16,6 +16,7 @@
     ukiyoe bench --coherence [MODEL ...] [--frames 36] [--steps 0.25,2] [--motions orbit,turn,dolly]
     ukiyoe bench --tessellation
     ukiyoe bench --scaling [--frames 10] [--plots DIR]
+    ukiyoe bench --overhead [--frames 8] [--size 1280x720]
     ukiyoe bench --soak [--frames 10000] [--size 320x180]
     ukiyoe bench --batch [--size 640x360]
     ukiyoe batch [INPUT ...] [--job job.toml] -o OUT [--views 8] [--style edo,night]
@@ -292,6 +293,11 @@ def _parser() -> argparse.ArgumentParser:
     )
     bench.add_argument(
         "--plots", type=Path, help="with --scaling: write a PNG per series here (matplotlib)"
+    )
+    kind.add_argument(
+        "--overhead",
+        action="store_true",
+        help="what a frame of 1, 1,000 and 5,000 boxes costs in Python and the binding",
     )
     kind.add_argument(
         "--soak",
@@ -857,6 +863,12 @@ def _bench(args: argparse.Namespace) -> int:
                 run_batch_bench(size=args.size if args.size != (1280, 720) else (640, 360))
             )
         )
+        return 0
+    if args.overhead:
+        from .bench import format_overhead, run_overhead
+
+        frames = args.frames if args.frames is not None else 8
+        print(format_overhead(run_overhead(size=args.size, frames=frames)))
         return 0
     if args.soak:
         from .bench import format_soak, run_soak

@@ -71,23 +71,15 @@ def _bumpy_sphere(subdivisions: int):
 
 
 def _scene(series: str, value: float):
-    from .demo import boxes
-    from .scene import Mesh, Scene
+    from .bench import box_grid
+    from .scene import Scene
     from .styles import Preset
 
-    scene = Scene()
     if series == "objects":
-        (positions, faces), _ = boxes()[0]
-        box = Mesh(positions, faces)
-        side = int(np.ceil(value ** (1 / 3)))
-        for k in range(int(value)):
-            i, j, m = k // (side * side), (k // side) % side, k % side
-            transform = np.eye(4)
-            transform[:3, 3] = (i * 1.6, j * 1.6, m * 1.6)
-            scene.add_mesh(box, transform=transform)
-    else:
-        subdivisions = int(value) if series == "triangles" else _SPHERE_SUBDIVISIONS
-        scene.add_mesh(_bumpy_sphere(subdivisions))
+        return box_grid(int(value))
+    scene = Scene()
+    subdivisions = int(value) if series == "triangles" else _SPHERE_SUBDIVISIONS
+    scene.add_mesh(_bumpy_sphere(subdivisions))
     Preset.EDO.apply(scene)
     scene.add_default_light()
     return scene
