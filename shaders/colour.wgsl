@@ -2,9 +2,12 @@
 // texture looked up in screen space relative to the object's projected centre (eq. 6, 7), so the
 // grain follows the object without 3D texture distortion.
 
-// One object a draw, its values at a dynamic offset: on CPU drivers a uniform read costs a
-// fragment less than a storage read or a flat varying (render/colour.rs).
+// An object drawn alone has its values at a dynamic offset: on CPU drivers a uniform read
+// costs a fragment less than a storage read and a flat varying. A run of objects sharing a
+// mesh, fill and pattern is one instanced draw that reads the array instead, since each draw
+// costs far more than that on a CPU (render/colour.rs). The entry points use one or the other.
 @group(1) @binding(0) var<uniform> object_data: ObjectUniforms;
+@group(1) @binding(0) var<storage, read> objects: array<ObjectUniforms>;
 @group(2) @binding(0) var pattern_texture: texture_2d<f32>;
 
 const FILL_FLAT: u32 = 0u;
@@ -32,10 +35,22 @@ struct ColourOut {
     @location(1) vertex_light: f32,
 }
 
+// ColourOut and the index of the object in `objects` (entry point IO cannot nest structs).
+struct InstancedColourOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) sphere_normal: vec3<f32>,
+    @location(1) vertex_light: f32,
+    @location(2) @interpolate(flat) object: u32,
+}
+
+fn instanced_in(in: InstancedColourOut) -> ColourOut {
+    return ColourOut(in.clip, in.sphere_normal, in.vertex_light);
+}
+
 // eq. 10 summed over the lights and clamped: f = Σ (n̂ · d̂) s / |d|² = n̂ · Σ d̂ s / |d|², the
 // sum being the object's (render/objects.rs).
-fn sphere_light(n: vec3<f32>) -> f32 {
-    return clamp(dot(n, object_data.light_sum.xyz), 0.0, 1.0);
+fn sphere_light(n: vec3<f32>, o: ObjectUniforms) -> f32 {
+    return clamp(dot(n, o.light_sum.xyz), 0.0, 1.0);
 }
 
 fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
@@ -46,22 +61,42 @@ fn safe_normalize(v: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(0.0);
 }
 
-@vertex
-fn vs_colour(@location(0) position: vec3<f32>) -> ColourOut {
+fn colour_vertex(position: vec3<f32>, o: ObjectUniforms) -> ColourOut {
     var out: ColourOut;
-    out.clip = object_data.clip_from_object * vec4<f32>(position, 1.0);
-    let world = (object_data.world_from_object * vec4<f32>(position, 1.0)).xyz;
-    out.sphere_normal = safe_normalize(world - object_data.centre.xyz);
+    out.clip = o.clip_from_object * vec4<f32>(position, 1.0);
+    let world = (o.world_from_object * vec4<f32>(position, 1.0)).xyz;
+    out.sphere_normal = safe_normalize(world - o.centre.xyz);
     out.vertex_light = 0.0;
     if FILL == FILL_BOKASHI2 && !PHONG {
-        out.vertex_light = sphere_light(out.sphere_normal);
+        out.vertex_light = sphere_light(out.sphere_normal, o);
     }
     return out;
 }
 
+@vertex
+fn vs_colour(@location(0) position: vec3<f32>) -> ColourOut {
+    return colour_vertex(position, object_data);
+}
+
+// `object` is the instance's entry of the draw order (a per-instance attribute), so that runs
+// keep the nearest-first order.
+@vertex
+fn vs_colour_instanced(
+    @location(0) position: vec3<f32>,
+    @location(1) object: u32,
+) -> InstancedColourOut {
+    let out = colour_vertex(position, objects[object]);
+    return InstancedColourOut(out.clip, out.sphere_normal, out.vertex_light, object);
+}
+
 @fragment
 fn fs_colour(in: ColourOut) -> @location(0) vec4<f32> {
-    return colour_block(in);
+    return colour_block(in, object_data);
+}
+
+@fragment
+fn fs_colour_instanced(in: InstancedColourOut) -> @location(0) vec4<f32> {
+    return colour_block(instanced_in(in), objects[in.object]);
 }
 
 struct ColourAndDepth {
@@ -73,38 +108,52 @@ struct ColourAndDepth {
 // the meshes are rasterised once a frame (render/renderer.rs).
 @fragment
 fn fs_colour_and_depth(in: ColourOut) -> ColourAndDepth {
-    return ColourAndDepth(colour_block(in), reference_depth(in.clip));
+    return ColourAndDepth(colour_block(in, object_data), reference_depth(in.clip));
 }
 
-fn colour_block(in: ColourOut) -> vec4<f32> {
-    let px = in.clip.xy;
-    let from_centre = px - object_data.centre_px;
-    let noise = textureSample(noise_texture, repeat_sampler, from_centre / object_data.noise_tile_px).r;
+@fragment
+fn fs_colour_and_depth_instanced(in: InstancedColourOut) -> ColourAndDepth {
+    let colour = colour_block(instanced_in(in), objects[in.object]);
+    return ColourAndDepth(colour, reference_depth(in.clip));
+}
 
-    let colour = object_data.colour.rgb;
+// `texture` tiled every `tile_px` output pixels, at `px`. The gradients are given, one pixel
+// being 1 / tile_px of a tile either way: implicit ones would difference neighbouring
+// fragments, and CPU drivers give the helper fragments beside a triangle no storage reads.
+fn tiled(texture: texture_2d<f32>, px: vec2<f32>, tile_px: f32) -> vec4<f32> {
+    let step = vec2<f32>(1.0 / tile_px, 0.0);
+    return textureSampleGrad(texture, repeat_sampler, px / tile_px, step, step.yx);
+}
+
+fn colour_block(in: ColourOut, o: ObjectUniforms) -> vec4<f32> {
+    let px = in.clip.xy;
+    let from_centre = px - o.centre_px;
+    let noise = tiled(noise_texture, from_centre, o.noise_tile_px).r;
+
+    let colour = o.colour.rgb;
     var base = colour;
     switch FILL {
         case FILL_PATTERN: {
-            let motif = textureSample(pattern_texture, repeat_sampler, from_centre / object_data.pattern_tile_px);
+            let motif = tiled(pattern_texture, from_centre, o.pattern_tile_px);
             // Dark, opaque texels of the motif carry the ink.
             let coverage = motif.a * (1.0 - luma(motif.rgb));
-            base = mix(colour, object_data.pattern_ink.rgb, coverage);
+            base = mix(colour, o.pattern_ink.rgb, coverage);
         }
         case FILL_BOKASHI1: {
             // eq. 8, 9: distance past the gradation line, towards the light, in gradation widths.
-            let t = dot(px - object_data.gradation_point_px, object_data.light_dir_px) / object_data.gradation_width_px;
-            base = mix(object_data.shade.rgb, colour, clamp(0.5 + t, 0.0, 1.0));
+            let t = dot(px - o.gradation_point_px, o.light_dir_px) / o.gradation_width_px;
+            base = mix(o.shade.rgb, colour, clamp(0.5 + t, 0.0, 1.0));
         }
         case FILL_BOKASHI2: {
             var f = in.vertex_light;
             if PHONG {
-                f = sphere_light(safe_normalize(in.sphere_normal));
+                f = sphere_light(safe_normalize(in.sphere_normal), o);
             }
-            base = mix(object_data.shade.rgb, colour, f);
+            base = mix(o.shade.rgb, colour, f);
         }
         default: {}
     }
-    base = base + (noise - 0.5) * object_data.noise_strength * NOISE_AMPLITUDE;
+    base = base + (noise - 0.5) * o.noise_strength * NOISE_AMPLITUDE;
     if frame_data.paper != 0u {
         let grain = luma(paper_at(px)) / PAPER_MEAN_LUMA;
         base = base * mix(1.0, grain, PAPER_SHOW_THROUGH);

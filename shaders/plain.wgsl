@@ -1,6 +1,6 @@
 // Plain pass: the baseline renderer, one Lambert-shaded draw per object with a headlight.
 
-// One object a draw, its values at a dynamic offset, as the colour pass.
+// One object a draw, its values at a dynamic offset, as the colour pass draws an object alone.
 @group(1) @binding(0) var<uniform> object_data: ObjectUniforms;
 
 struct PlainOut {

@@ -19,8 +19,8 @@ pub(crate) struct Layouts {
     /// One object's values, a uniform at a dynamic offset: for passes that read them in every
     /// fragment, one draw an object (on CPU drivers a uniform read is the cheapest there).
     pub object: wgpu::BindGroupLayout,
-    /// Every object's values, a storage array: for passes that read them per vertex, one
-    /// draw many objects.
+    /// Every object's values, a storage array: for passes that read them per vertex, and the
+    /// colour pass's runs of objects alike, one draw many objects.
     pub objects: wgpu::BindGroupLayout,
     pub texture: wgpu::BindGroupLayout,
     pub id_texture: wgpu::BindGroupLayout,

@@ -1,5 +1,8 @@
 //! The colour pass (`shaders/colour.wgsl`): each visible object's colour block with its own
 //! fill (flat, pattern, Bokashi 1 or 2) and screen-space noise, depth-tested, over the paper.
+//! Objects are drawn nearest first; neighbours in that order that share a mesh, fill and
+//! pattern are one instanced draw, since on a CPU driver a draw can cost more than all the
+//! fragments of a small object, and wgpu records and checks every call (BENCHMARKS.md).
 
 use crate::error::Result;
 use crate::style::{Fill, PatternSource, Shading};
@@ -22,6 +25,8 @@ mod variant {
     pub const BOKASHI2_PHONG: u32 = 4;
     /// Added to a fill's number: the pipeline also writes the reference pass's biased depth.
     pub const WITH_BIASED_DEPTH: u32 = 8;
+    /// Added to a fill's number: one draw for a run of objects, reading the storage array.
+    pub const INSTANCED: u32 = 16;
 }
 
 fn variant_of(fill: &Fill) -> u32 {
@@ -42,8 +47,21 @@ fn variant_of(fill: &Fill) -> u32 {
 
 #[derive(Debug)]
 pub(crate) struct ColourPass {
+    /// One object a draw, its values a uniform at a dynamic offset.
     pipelines: FormatPipelines,
+    /// A run of objects a draw, their values the storage array ([`variant::INSTANCED`]).
+    instanced: FormatPipelines,
+    /// The frame's draw order, one object index an instance.
+    order: Option<wgpu::Buffer>,
 }
+
+/// The draw order as a per-instance attribute: an instanced draw over positions `a..b` of the
+/// order draws the objects at those positions, nearest first.
+const ORDER_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
+    array_stride: size_of::<u32>() as u64,
+    step_mode: wgpu::VertexStepMode::Instance,
+    attributes: &wgpu::vertex_attr_array![1 => Uint32],
+};
 
 fn build(
     device: &wgpu::Device,
@@ -52,15 +70,18 @@ fn build(
     key: PipelineKey,
 ) -> wgpu::RenderPipeline {
     let biased_depth = key.variant & variant::WITH_BIASED_DEPTH != 0;
-    let fill_variant = key.variant & !variant::WITH_BIASED_DEPTH;
+    let instanced = key.variant & variant::INSTANCED != 0;
+    let fill_variant = key.variant & !(variant::WITH_BIASED_DEPTH | variant::INSTANCED);
     // `FILL` in colour.wgsl numbers the fills as the variants do, Bokashi 2 being 3 for both.
     let fill = fill_variant.min(variant::BOKASHI2_GOURAUD);
     let phong = fill_variant == variant::BOKASHI2_PHONG;
     let [colour] = target(key.format, None);
     let targets = [colour, biased_depth_target(wgpu::ColorWrites::ALL)];
-    let fragment: (&str, &[_]) = match biased_depth {
-        true => ("fs_colour_and_depth", &targets),
-        false => ("fs_colour", &targets[..1]),
+    let fragment: (&str, &[_]) = match (biased_depth, instanced) {
+        (true, false) => ("fs_colour_and_depth", &targets),
+        (true, true) => ("fs_colour_and_depth_instanced", &targets),
+        (false, false) => ("fs_colour", &targets[..1]),
+        (false, true) => ("fs_colour_instanced", &targets[..1]),
     };
     let [linear] = output_constants(key.format);
     let constants = [
@@ -74,8 +95,14 @@ fn build(
             label: "colour",
             layout,
             module,
-            vertex_entry: "vs_colour",
-            buffers: &[Some(POSITION_LAYOUT)],
+            vertex_entry: match instanced {
+                true => "vs_colour_instanced",
+                false => "vs_colour",
+            },
+            buffers: match instanced {
+                true => &[Some(POSITION_LAYOUT), Some(ORDER_LAYOUT)],
+                false => &[Some(POSITION_LAYOUT)],
+            },
             primitive: triangles(key.cull),
             // LessEqual: of faces at equal depth, the last drawn shows.
             depth_stencil: Some(depth_stencil(true, wgpu::CompareFunction::LessEqual)),
@@ -88,14 +115,29 @@ fn build(
 impl ColourPass {
     pub fn new(context: &RenderContext, layouts: &Layouts) -> Result<Self> {
         let groups = [&layouts.frame, &layouts.object, &layouts.texture];
+        let instanced = [&layouts.frame, &layouts.objects, &layouts.texture];
         Ok(Self {
             pipelines: FormatPipelines::new(context, layouts, "colour", &groups, build)?,
+            instanced: FormatPipelines::new(context, layouts, "colour", &instanced, build)?,
+            order: None,
         })
     }
 
-    /// Draws the objects of `order` with their uniform slots, fills and patterns (user images
-    /// must have been prepared in `bindings`), and their biased depth into the pass's second
-    /// target when `biased_depth`.
+    /// Uploads the frame's draw order (visible objects' indices) for [`ColourPass::draw`].
+    pub fn prepare(&mut self, context: &RenderContext, order: &[usize]) {
+        let order: Vec<u32> = order.iter().map(|&i| i as u32).collect();
+        context.upload(
+            &mut self.order,
+            "draw order",
+            wgpu::BufferUsages::VERTEX,
+            bytemuck::cast_slice(&order),
+        );
+    }
+
+    /// Draws the objects of `draw.order`, which must be the order last given to
+    /// [`ColourPass::prepare`], with their fills and patterns (user images must have been
+    /// prepared in `bindings`), and their biased depth into the pass's second target when
+    /// `biased_depth`. An object alone reads its uniform slot; a run, the storage array.
     pub fn draw(
         &mut self,
         device: &wgpu::Device,
@@ -110,8 +152,7 @@ impl ColourPass {
         };
         let bindings = draw.bindings;
         pass.set_bind_group(0, &bindings.frame, &[]);
-        let mut bound = BoundState::default();
-        for (index, object, mesh) in draw.objects() {
+        let runs = draw.runs_in_order(|object, mesh| {
             let pattern = match &object.colour.fill {
                 Fill::Pattern {
                     source: PatternSource::Builtin(p),
@@ -128,10 +169,31 @@ impl ColourPass {
                 cull: mesh.cull,
                 variant: variant_of(&object.colour.fill) + with_depth,
             };
-            bound.pipeline(pass, device, &mut self.pipelines, key);
-            pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
+            (key, pattern)
+        });
+        let mut bound = BoundState::default();
+        for ((key, pattern), mesh, positions) in runs {
             bound.texture(pass, 2, pattern);
-            bound.draw(pass, mesh);
+            match &self.order {
+                Some(order) if positions.len() > 1 => {
+                    let key = PipelineKey {
+                        variant: key.variant + variant::INSTANCED,
+                        ..key
+                    };
+                    bound.pipeline(pass, device, &mut self.instanced, key);
+                    pass.set_bind_group(1, &bindings.objects, &[]);
+                    pass.set_vertex_buffer(1, order.slice(..));
+                    bound.draw(pass, mesh, positions);
+                }
+                _ => {
+                    bound.pipeline(pass, device, &mut self.pipelines, key);
+                    for position in positions {
+                        let offset = bindings.object_offset(draw.order[position as usize]);
+                        pass.set_bind_group(1, &bindings.object, &[offset]);
+                        bound.draw(pass, mesh, 0..1);
+                    }
+                }
+            }
         }
     }
 }

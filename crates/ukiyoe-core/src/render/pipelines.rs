@@ -247,20 +247,46 @@ impl<'a> SceneDraw<'a> {
         &self,
         key: impl Fn(&'a Object, &'a GpuMesh) -> K,
     ) -> Vec<(K, &'a GpuMesh, Range<u32>)> {
-        let mut runs: Vec<(K, &'a GpuMesh, Range<u32>)> = Vec::new();
-        for (index, object, mesh) in self.objects() {
-            let (k, index) = (key(object, mesh), index as u32);
-            match runs.last_mut() {
-                Some((last, m, range))
-                    if range.end == index && std::ptr::eq(*m, mesh) && *last == k =>
-                {
-                    range.end += 1;
-                }
-                _ => runs.push((k, mesh, index..index + 1)),
-            }
-        }
-        runs
+        runs_of(
+            self.objects()
+                .map(|(index, object, mesh)| (index as u32, key(object, mesh), mesh)),
+        )
     }
+
+    /// The objects in draw order, in runs of neighbours in that order that share a GPU mesh
+    /// and the key `key` gives: each run as its positions in [`SceneDraw::order`].
+    pub fn runs_in_order<K: PartialEq>(
+        &self,
+        key: impl Fn(&'a Object, &'a GpuMesh) -> K,
+    ) -> Vec<(K, &'a GpuMesh, Range<u32>)> {
+        let (scene, meshes) = (self.scene, self.meshes);
+        runs_of(
+            self.order
+                .iter()
+                .enumerate()
+                .filter_map(|(position, &index)| {
+                    let object = scene.objects.get(index)?;
+                    let mesh = meshes.get(&object.mesh)?;
+                    Some((position as u32, key(object, mesh), mesh))
+                }),
+        )
+    }
+}
+
+/// Numbered items in runs of consecutive numbers that share a GPU mesh and key.
+fn runs_of<'a, K: PartialEq>(
+    items: impl Iterator<Item = (u32, K, &'a GpuMesh)>,
+) -> Vec<(K, &'a GpuMesh, Range<u32>)> {
+    let mut runs: Vec<(K, &'a GpuMesh, Range<u32>)> = Vec::new();
+    for (n, k, mesh) in items {
+        match runs.last_mut() {
+            Some((last, m, range)) if range.end == n && std::ptr::eq(*m, mesh) && *last == k => {
+                range.end += 1;
+            }
+            _ => runs.push((k, mesh, n..n + 1)),
+        }
+    }
+    runs
 }
 
 /// What a pass drawing one object at a time has bound, so that each draw sets only what
@@ -301,12 +327,17 @@ impl<'a> BoundState<'a> {
         }
     }
 
-    /// Draws `mesh` once, binding its buffers unless they are bound already.
-    pub fn draw(&mut self, pass: &mut wgpu::RenderPass<'_>, mesh: &'a GpuMesh) {
+    /// Draws `mesh` for `instances`, binding its buffers unless they are bound already.
+    pub fn draw(
+        &mut self,
+        pass: &mut wgpu::RenderPass<'_>,
+        mesh: &'a GpuMesh,
+        instances: Range<u32>,
+    ) {
         if !self.mesh.is_some_and(|m| std::ptr::eq(m, mesh)) {
             mesh.bind(pass);
             self.mesh = Some(mesh);
         }
-        mesh.draw_bound(pass, 0..1);
+        mesh.draw_bound(pass, instances);
     }
 }

@@ -65,7 +65,7 @@ impl PlainPass {
             };
             bound.pipeline(pass, device, &mut self.pipelines, key);
             pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
-            bound.draw(pass, mesh);
+            bound.draw(pass, mesh, 0..1);
         }
     }
 }
