@@ -8,7 +8,7 @@ mod raster;
 
 use std::hint::black_box;
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, Throughput};
 
 use models::{configured, framed, grid, load};
 use ukiyoe_core::frame::Timings;
@@ -122,10 +122,14 @@ fn bench_analysis(c: &mut Criterion) {
             })
         });
         group.bench_function(BenchmarkId::new("strips", name), |b| {
-            b.iter(|| {
-                let strips = line_strips(&scene, black_box(&polylines), ids.grid(), output);
-                (strips, scale_polylines(&polylines, ids.grid(), output))
-            })
+            b.iter_batched(
+                || polylines.clone(),
+                |polylines| {
+                    let strips = line_strips(&scene, black_box(&polylines), ids.grid(), output);
+                    (strips, scale_polylines(polylines, ids.grid(), output))
+                },
+                BatchSize::SmallInput,
+            )
         });
         group.bench_function(BenchmarkId::new("trace_link_strips", name), |b| {
             b.iter(|| {
@@ -133,7 +137,7 @@ fn bench_analysis(c: &mut Criterion) {
                 let polylines =
                     link_traced(&scene, &camera, &edges, &traced, &visible, ids.grid(), None);
                 let strips = line_strips(&scene, &polylines, ids.grid(), output);
-                (strips, scale_polylines(&polylines, ids.grid(), output))
+                (strips, scale_polylines(polylines, ids.grid(), output))
             })
         });
         group.bench_function(BenchmarkId::new("analyse", name), |b| {

@@ -3,7 +3,7 @@
 
 use std::time::Instant;
 
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 
 use crate::camera::{Camera, PixelGrid, Projection, Projector};
 use crate::edges::Edge;
@@ -200,23 +200,19 @@ pub fn link_traced(
     link(&objects, traced, visible)
 }
 
-/// Polylines moved from `reference` to `output` pixels (x and y scaled separately).
+/// Polylines moved from `reference` to `output` pixels (x and y scaled separately), in place.
 pub fn scale_polylines(
-    polylines: &[Polyline],
+    mut polylines: Vec<Polyline>,
     reference: PixelGrid,
     output: PixelGrid,
 ) -> Vec<Polyline> {
     let scale = resolution_scale(reference, output);
+    if scale != Vec2::ONE {
+        for q in polylines.iter_mut().flat_map(|p| &mut p.points) {
+            *q *= scale;
+        }
+    }
     polylines
-        .iter()
-        .map(|p| {
-            let mut scaled = p.clone();
-            for q in &mut scaled.points {
-                *q *= scale;
-            }
-            scaled
-        })
-        .collect()
 }
 
 /// Ribbons of polylines in `reference` pixels, built in `output` pixels with each object's
@@ -482,7 +478,7 @@ pub(crate) fn analyse_validated(
         ids.grid(),
         coherent.then_some(&*memory),
     );
-    let mut polylines = scale_polylines(&reference_polylines, ids.grid(), output);
+    let mut polylines = scale_polylines(reference_polylines, ids.grid(), output);
     let vertices: Vec<VertexPixels> = scene
         .objects
         .iter()
@@ -502,7 +498,7 @@ pub(crate) fn analyse_validated(
 
     let start = Instant::now();
     let mut hidden = scale_polylines(
-        &hidden_polylines(scene, camera, edges, ids, &traced),
+        hidden_polylines(scene, camera, edges, ids, &traced),
         ids.grid(),
         output,
     );
@@ -710,7 +706,8 @@ mod tests {
         assert_eq!(traced.ids(), visible.ids());
         let mut linked = link_traced(&scene, &camera, &edges, &traced, &visible, ids.grid(), None);
         assign_edge_kinds(&mut linked, &edges);
-        let scaled = scale_polylines(&linked, ids.grid(), OUTPUT);
+        let strips = line_strips(&scene, &linked, ids.grid(), OUTPUT);
+        let scaled = scale_polylines(linked, ids.grid(), OUTPUT);
         let art = analyse(
             &scene,
             &camera,
@@ -728,7 +725,7 @@ mod tests {
             assert_eq!((b.id, b.arc_origin_px), (k as u64 + 1, 0.0));
             assert_eq!(b.edge_arc_px.len(), b.edges.len());
         }
-        assert_eq!(line_strips(&scene, &linked, ids.grid(), OUTPUT), art.strips);
+        assert_eq!(strips, art.strips);
     }
 
     #[test]
