@@ -7,7 +7,7 @@ use std::collections::{HashMap, HashSet};
 use glam::Vec2;
 
 use crate::link::Polyline;
-use crate::memory::{ends_apart, match_chains, path_ends};
+use crate::memory::{ends_apart, match_chains, path_ends, MatchScratch};
 
 /// What changed between two consecutive frames' strokes.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -129,13 +129,15 @@ pub fn compare(earlier: &[Polyline], later: &[Polyline], end_tolerance_px: f32) 
         change.ends_moved += u32::from(!near);
     }
 
+    let mut scratch = MatchScratch::default();
     let matched = match_chains(
         later.iter().map(|p| p.edges.as_slice()),
         |e, out: &mut Vec<u32>| out.extend(before.get(&e).map(|&(s, _)| s as u32)),
         earlier.len(),
         |m, c| ends_apart(path_ends(&later[m]), path_ends(&earlier[c])),
+        &mut scratch,
     );
-    for (p, m) in later.iter().zip(matched) {
+    for (p, &m) in later.iter().zip(matched) {
         let Some(s) = m else {
             continue;
         };

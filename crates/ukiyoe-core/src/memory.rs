@@ -278,16 +278,13 @@ impl ChainMemory {
         polylines: &mut Vec<Polyline>,
     ) {
         let edges_of = lines::by_object(edges);
-        let mut members: Vec<Vec<usize>> = vec![Vec::new(); scene.objects.len()];
-        for (i, p) in polylines.iter().enumerate() {
-            if let Some(m) = members.get_mut(p.object as usize) {
-                m.push(i);
-            }
-        }
+        let members = ObjectMembers::of(polylines, scene.objects.len());
         let mut next = Vec::with_capacity(scene.objects.len());
         let mut next_id = self.next_id;
         let mut path = StrokePath::default();
         let mut scratch = BrushScratch::default();
+        let mut match_scratch = MatchScratch::default();
+        let mut ranked: Vec<(usize, usize, Vec<f32>, Option<usize>)> = Vec::new();
         // Polylines continuing a previous chain come in its order, new ones after them.
         let mut order: Vec<(usize, usize, usize)> = (0..polylines.len())
             .map(|i| (usize::MAX, usize::MAX, i))
@@ -300,7 +297,7 @@ impl ChainMemory {
                 .map_or(0, |e| e.id_offset);
             let local = |id: u32| id.wrapping_sub(offset).wrapping_sub(1);
             let width = object.lines.params.stroke_width_px;
-            let mine = &members[index];
+            let mine = members.of_object(index);
             let previous = self.previous(index, object);
             let matches = match previous {
                 Some(previous) => match_chains(
@@ -314,8 +311,13 @@ impl ChainMemory {
                         let undrawn = if chain.drawn { 0.0 } else { UNDRAWN_APART_PX };
                         ends_apart(path_ends(&polylines[mine[m]]), chain.ends) + undrawn
                     },
+                    &mut match_scratch,
                 ),
-                None => vec![None; mine.len()],
+                None => {
+                    match_scratch.matched.clear();
+                    match_scratch.matched.resize(mine.len(), None);
+                    &match_scratch.matched
+                }
             };
             let graph = object.mesh.edges();
             let edge_pixels = |local_edge: u32| {
@@ -323,7 +325,7 @@ impl ChainMemory {
                 Some([pixel_of(index, edge.v[0])?, pixel_of(index, edge.v[1])?])
             };
             if let Some(previous) = previous {
-                for (&i, &matched) in mine.iter().zip(&matches) {
+                for (&i, &matched) in mine.iter().zip(matches) {
                     // A new stroke cut from an old chain runs its way too.
                     let along = matched.or_else(|| most_shared(previous, &polylines[i], local));
                     if along.is_some_and(|c| runs_against(previous, c, &polylines[i], local)) {
@@ -375,27 +377,21 @@ impl ChainMemory {
                     }
                 }
             }
-            // Arc length (output pixels) where each edge's part begins, per polyline.
-            let arcs: Vec<Vec<f32>> = mine
-                .iter()
-                .map(|&i| {
-                    let p = &polylines[i];
-                    let at = path.arc_lengths(&p.points, width);
-                    p.edge_spans
-                        .iter()
-                        .map(|&[s, _]| at.get(s as usize).copied().unwrap_or(0.0))
-                        .collect()
-                })
-                .collect();
-            let mut ranked: Vec<(usize, usize, Vec<f32>, Option<usize>)> = mine
-                .iter()
-                .zip(arcs)
-                .zip(matches)
-                .map(|((&i, arc), matched)| (matched.unwrap_or(usize::MAX), i, arc, matched))
-                .collect();
+            // With the arc length (output pixels) where each edge's part begins.
+            ranked.clear();
+            ranked.extend(mine.iter().zip(matches).map(|(&i, &matched)| {
+                let p = &polylines[i];
+                let at = path.arc_lengths(&p.points, width);
+                let arc = p
+                    .edge_spans
+                    .iter()
+                    .map(|&[s, _]| at.get(s as usize).copied().unwrap_or(0.0))
+                    .collect();
+                (matched.unwrap_or(usize::MAX), i, arc, matched)
+            }));
             ranked.sort_unstable_by_key(|r| (r.0, r.1));
             let mut remembered = Vec::with_capacity(mine.len());
-            for (rank, i, arc, matched) in ranked {
+            for (rank, i, arc, matched) in ranked.drain(..) {
                 order[i] = (index, rank, i);
                 let p = &mut polylines[i];
                 let (id, (origin, stretch)) = match (matched, previous) {
@@ -688,22 +684,29 @@ fn cut_last(p: &mut Polyline, keep: f32) {
 /// edges with (`previous_of` adds an edge's previous chains to a list), the largest overlaps
 /// matched first, each previous chain at most once; between equal overlaps the nearer pair
 /// (`apart` gives how far chain m lies from previous chain c: pieces of one edge share its
-/// id), then the earlier chain on either side.
-pub fn match_chains<'a>(
+/// id), then the earlier chain on either side. The answer lives in `scratch`, whose buffers
+/// serve one call after another.
+pub fn match_chains<'a, 's>(
     chains: impl Iterator<Item = &'a [u32]>,
     previous_of: impl Fn(u32, &mut Vec<u32>),
     previous_count: usize,
     apart: impl Fn(usize, usize) -> f32,
-) -> Vec<Option<usize>> {
+    scratch: &'s mut MatchScratch,
+) -> &'s [Option<usize>] {
+    let MatchScratch {
+        overlaps,
+        shared,
+        taken,
+        matched,
+    } = scratch;
     // (shared edges, chain, previous chain), largest overlaps first.
-    let mut overlaps: Vec<(u32, usize, usize, f32)> = Vec::new();
-    let mut shared: Vec<u32> = Vec::new();
+    overlaps.clear();
     let mut count = 0;
     for (m, edges) in chains.enumerate() {
         count += 1;
         shared.clear();
         for &e in edges {
-            previous_of(e, &mut shared);
+            previous_of(e, shared);
         }
         shared.sort_unstable();
         for run in shared.chunk_by(|a, b| a == b) {
@@ -717,15 +720,59 @@ pub fn match_chains<'a>(
             .then(a.1.cmp(&b.1))
             .then(a.2.cmp(&b.2))
     });
-    let mut taken = vec![false; previous_count];
-    let mut matched = vec![None; count];
-    for (_, m, c, _) in overlaps {
+    taken.clear();
+    taken.resize(previous_count, false);
+    matched.clear();
+    matched.resize(count, None);
+    for &(_, m, c, _) in overlaps.iter() {
         if matched[m].is_none() && c < previous_count && !taken[c] {
             matched[m] = Some(c);
             taken[c] = true;
         }
     }
     matched
+}
+
+/// The polylines of each object, as indices in order: counted, then placed, rather than a
+/// vector an object.
+struct ObjectMembers {
+    starts: Vec<usize>,
+    indices: Vec<usize>,
+}
+
+impl ObjectMembers {
+    fn of(polylines: &[Polyline], objects: usize) -> Self {
+        let mut starts = vec![0; objects + 1];
+        for p in polylines.iter().filter(|p| (p.object as usize) < objects) {
+            starts[p.object as usize + 1] += 1;
+        }
+        for k in 1..starts.len() {
+            starts[k] += starts[k - 1];
+        }
+        let mut next = starts.clone();
+        let mut indices = vec![0; starts[objects]];
+        for (i, p) in polylines.iter().enumerate() {
+            let object = p.object as usize;
+            if object < objects {
+                indices[next[object]] = i;
+                next[object] += 1;
+            }
+        }
+        Self { starts, indices }
+    }
+
+    fn of_object(&self, object: usize) -> &[usize] {
+        &self.indices[self.starts[object]..self.starts[object + 1]]
+    }
+}
+
+/// The buffers of [`match_chains`], kept from one call to the next.
+#[derive(Debug, Default)]
+pub struct MatchScratch {
+    overlaps: Vec<(u32, usize, usize, f32)>,
+    shared: Vec<u32>,
+    taken: Vec<bool>,
+    matched: Vec<Option<usize>>,
 }
 
 /// A polyline's first and last points.
