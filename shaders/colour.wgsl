@@ -4,8 +4,9 @@
 
 // An object drawn alone has its values at a dynamic offset: on CPU drivers a uniform read
 // costs a fragment less than a storage read and a flat varying. A run of objects sharing a
-// mesh, fill and pattern is one instanced draw that reads the array instead, since each draw
-// costs far more than that on a CPU (render/colour.rs). The entry points use one or the other.
+// mesh, fill and pattern is one instanced draw that reads the array instead, since a draw can
+// cost more than all of a small object's fragments (render/colour.rs). Each entry point uses
+// one of the two.
 @group(1) @binding(0) var<uniform> object_data: ObjectUniforms;
 @group(1) @binding(0) var<storage, read> objects: array<ObjectUniforms>;
 @group(2) @binding(0) var pattern_texture: texture_2d<f32>;
