@@ -68,7 +68,7 @@ struct ObjectUniforms {
 // Group 1 holds the objects' values: as a uniform at a dynamic offset, one object a draw, in
 // passes that read them in every fragment (colour, plain), or as a storage array indexed by
 // the instance or a vertex attribute in passes that read them per vertex (reference, strokes)
-// and in the colour pass's runs of objects alike (colour.wgsl).
+// and in the colour and plain passes' runs of objects alike (render/pipelines.rs).
 
 // The depth the edges are tested against (LessEqual) where a face covers a pixel: its own,
 // pushed away as the polygon offset of Vulkan would (a constant number of the depth format's

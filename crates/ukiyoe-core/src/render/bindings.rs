@@ -9,6 +9,7 @@ use std::sync::{Arc, OnceLock, Weak};
 use crate::error::{Error, Result};
 use crate::style::{BuiltinPattern, Image};
 
+use super::context::RenderContext;
 use super::gpu_data::{FrameUniforms, ObjectUniforms};
 use super::textures::{self, Texels};
 
@@ -20,7 +21,7 @@ pub(crate) struct Layouts {
     /// fragment, one draw an object (on CPU drivers a uniform read is the cheapest there).
     pub object: wgpu::BindGroupLayout,
     /// Every object's values, a storage array: for passes that read them per vertex, and the
-    /// colour pass's runs of objects alike, one draw many objects.
+    /// colour and plain passes' runs of objects alike, one draw many objects.
     pub objects: wgpu::BindGroupLayout,
     pub texture: wgpu::BindGroupLayout,
     pub id_texture: wgpu::BindGroupLayout,
@@ -165,6 +166,9 @@ pub(crate) struct Bindings {
     pub object: wgpu::BindGroup,
     /// Group 1 for many objects a draw.
     pub objects: wgpu::BindGroup,
+    /// The frame's draw order (visible objects' indices), for instanced draws of runs of it
+    /// ([`super::pipelines::DRAW_ORDER_LAYOUT`]).
+    pub draw_order: Option<wgpu::Buffer>,
     pub brush: wgpu::BindGroup,
     /// In [`BuiltinPattern::ALL`] order.
     pub patterns: [wgpu::BindGroup; 3],
@@ -270,6 +274,7 @@ impl Bindings {
             objects_gpu,
             object,
             objects,
+            draw_order: None,
             brush: texture_group(device, layouts, "ink brush", &brush),
             patterns,
             no_pattern: texture_group(device, layouts, "no pattern", &blank),
@@ -307,6 +312,19 @@ impl Bindings {
             slot[..size_of::<ObjectUniforms>()].copy_from_slice(bytemuck::bytes_of(o));
         }
         queue.write_buffer(&gpu.slots, 0, &slots);
+    }
+
+    /// Uploads the draw order the passes' [`SceneDraw::order`] will be.
+    ///
+    /// [`SceneDraw::order`]: super::pipelines::SceneDraw::order
+    pub fn write_draw_order(&mut self, context: &RenderContext, order: &[usize]) {
+        let order: Vec<u32> = order.iter().map(|&i| i as u32).collect();
+        context.upload(
+            &mut self.draw_order,
+            "draw order",
+            wgpu::BufferUsages::VERTEX,
+            bytemuck::cast_slice(&order),
+        );
     }
 
     /// The dynamic offset of object `index`'s uniform slot.

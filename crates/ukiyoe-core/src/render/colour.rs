@@ -11,8 +11,8 @@ use super::bindings::Layouts;
 use super::context::RenderContext;
 use super::meshes::POSITION_LAYOUT;
 use super::pipelines::{
-    build_pipeline, output_constants, target, triangles, BoundState, FormatPipelines, PipelineKey,
-    PipelineParts, SceneDraw,
+    build_pipeline, output_constants, target, triangles, BoundState, PipelineKey, PipelineParts,
+    RunPipelines, SceneDraw, DRAW_ORDER_LAYOUT,
 };
 use super::reference::{biased_depth_target, depth_stencil};
 
@@ -25,8 +25,6 @@ mod variant {
     pub const BOKASHI2_PHONG: u32 = 4;
     /// Added to a fill's number: the pipeline also writes the reference pass's biased depth.
     pub const WITH_BIASED_DEPTH: u32 = 8;
-    /// Added to a fill's number: one draw for a run of objects, reading the storage array.
-    pub const INSTANCED: u32 = 16;
 }
 
 fn variant_of(fill: &Fill) -> u32 {
@@ -47,21 +45,8 @@ fn variant_of(fill: &Fill) -> u32 {
 
 #[derive(Debug)]
 pub(crate) struct ColourPass {
-    /// One object a draw, its values a uniform at a dynamic offset.
-    pipelines: FormatPipelines,
-    /// A run of objects a draw, their values the storage array ([`variant::INSTANCED`]).
-    instanced: FormatPipelines,
-    /// The frame's draw order, one object index an instance.
-    order: Option<wgpu::Buffer>,
+    pipelines: RunPipelines,
 }
-
-/// The draw order as a per-instance attribute: an instanced draw over positions `a..b` of the
-/// order draws the objects at those positions, nearest first.
-const ORDER_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
-    array_stride: size_of::<u32>() as u64,
-    step_mode: wgpu::VertexStepMode::Instance,
-    attributes: &wgpu::vertex_attr_array![1 => Uint32],
-};
 
 fn build(
     device: &wgpu::Device,
@@ -69,9 +54,9 @@ fn build(
     layout: &wgpu::PipelineLayout,
     key: PipelineKey,
 ) -> wgpu::RenderPipeline {
+    let instanced = key.instanced();
     let biased_depth = key.variant & variant::WITH_BIASED_DEPTH != 0;
-    let instanced = key.variant & variant::INSTANCED != 0;
-    let fill_variant = key.variant & !(variant::WITH_BIASED_DEPTH | variant::INSTANCED);
+    let fill_variant = key.variant & !(variant::WITH_BIASED_DEPTH | PipelineKey::INSTANCED);
     // `FILL` in colour.wgsl numbers the fills as the variants do, Bokashi 2 being 3 for both.
     let fill = fill_variant.min(variant::BOKASHI2_GOURAUD);
     let phong = fill_variant == variant::BOKASHI2_PHONG;
@@ -100,7 +85,7 @@ fn build(
                 false => "vs_colour",
             },
             buffers: match instanced {
-                true => &[Some(POSITION_LAYOUT), Some(ORDER_LAYOUT)],
+                true => &[Some(POSITION_LAYOUT), Some(DRAW_ORDER_LAYOUT)],
                 false => &[Some(POSITION_LAYOUT)],
             },
             primitive: triangles(key.cull),
@@ -114,30 +99,14 @@ fn build(
 
 impl ColourPass {
     pub fn new(context: &RenderContext, layouts: &Layouts) -> Result<Self> {
-        let groups = [&layouts.frame, &layouts.object, &layouts.texture];
-        let instanced = [&layouts.frame, &layouts.objects, &layouts.texture];
         Ok(Self {
-            pipelines: FormatPipelines::new(context, layouts, "colour", &groups, build)?,
-            instanced: FormatPipelines::new(context, layouts, "colour", &instanced, build)?,
-            order: None,
+            pipelines: RunPipelines::new(context, layouts, "colour", &[&layouts.texture], build)?,
         })
     }
 
-    /// Uploads the frame's draw order (visible objects' indices) for [`ColourPass::draw`].
-    pub fn prepare(&mut self, context: &RenderContext, order: &[usize]) {
-        let order: Vec<u32> = order.iter().map(|&i| i as u32).collect();
-        context.upload(
-            &mut self.order,
-            "draw order",
-            wgpu::BufferUsages::VERTEX,
-            bytemuck::cast_slice(&order),
-        );
-    }
-
-    /// Draws the objects of `draw.order`, which must be the order last given to
-    /// [`ColourPass::prepare`], with their fills and patterns (user images must have been
-    /// prepared in `bindings`), and their biased depth into the pass's second target when
-    /// `biased_depth`. An object alone reads its uniform slot; a run, the storage array.
+    /// Draws the objects of `draw.order` with their fills and patterns (user images must have
+    /// been prepared in `bindings`), and their biased depth into the pass's second target when
+    /// `biased_depth`.
     pub fn draw(
         &mut self,
         device: &wgpu::Device,
@@ -174,26 +143,8 @@ impl ColourPass {
         let mut bound = BoundState::default();
         for ((key, pattern), mesh, positions) in runs {
             bound.texture(pass, 2, pattern);
-            match &self.order {
-                Some(order) if positions.len() > 1 => {
-                    let key = PipelineKey {
-                        variant: key.variant + variant::INSTANCED,
-                        ..key
-                    };
-                    bound.pipeline(pass, device, &mut self.instanced, key);
-                    pass.set_bind_group(1, &bindings.objects, &[]);
-                    pass.set_vertex_buffer(1, order.slice(..));
-                    bound.draw(pass, mesh, positions);
-                }
-                _ => {
-                    bound.pipeline(pass, device, &mut self.pipelines, key);
-                    for position in positions {
-                        let offset = bindings.object_offset(draw.order[position as usize]);
-                        pass.set_bind_group(1, &bindings.object, &[offset]);
-                        bound.draw(pass, mesh, 0..1);
-                    }
-                }
-            }
+            let run = (key, mesh, positions);
+            bound.draw_run(pass, device, &mut self.pipelines, draw, run);
         }
     }
 }

@@ -28,6 +28,14 @@ pub(crate) struct PipelineKey {
 }
 
 impl PipelineKey {
+    /// Set in `variant` for the pipelines that draw runs of objects ([`RunPipelines`]).
+    pub const INSTANCED: u32 = 1 << 31;
+
+    /// Whether this is the key of a pipeline that draws runs of objects.
+    pub fn instanced(self) -> bool {
+        self.variant & Self::INSTANCED != 0
+    }
+
     /// The variant-less, unculled pipeline for `format`.
     pub fn plain(format: wgpu::TextureFormat) -> Self {
         Self {
@@ -289,6 +297,53 @@ fn runs_of<'a, K: PartialEq>(
     runs
 }
 
+/// The draw order as a per-instance attribute at location 1: an instanced draw over positions
+/// `a..b` of [`Bindings::draw_order`] draws the objects at those positions, in that order.
+pub(crate) const DRAW_ORDER_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {
+    array_stride: size_of::<u32>() as u64,
+    step_mode: wgpu::VertexStepMode::Instance,
+    attributes: &wgpu::vertex_attr_array![1 => Uint32],
+};
+
+/// A pass's pipelines for objects drawn alone, reading their uniform slot (cheaper per
+/// fragment on CPU drivers), and for runs of objects alike, one instanced draw a run reading
+/// the storage array: a draw can cost more than a small object's fragments, and wgpu records
+/// and checks every call.
+#[derive(Debug)]
+pub(crate) struct RunPipelines {
+    pub single: FormatPipelines,
+    pub instanced: FormatPipelines,
+}
+
+impl RunPipelines {
+    /// The pipelines of `pass`, both built by `build` (keys with [`PipelineKey::INSTANCED`]
+    /// for `instanced`): `single` laid out with bind groups `frame, object, rest`,
+    /// `instanced` with `frame, objects, rest`.
+    pub fn new(
+        context: &RenderContext,
+        layouts: &Layouts,
+        pass: &'static str,
+        rest: &[&wgpu::BindGroupLayout],
+        build: BuildPipeline,
+    ) -> Result<Self> {
+        let groups = |object| {
+            let mut groups = vec![&layouts.frame, object];
+            groups.extend_from_slice(rest);
+            groups
+        };
+        Ok(Self {
+            single: FormatPipelines::new(context, layouts, pass, &groups(&layouts.object), build)?,
+            instanced: FormatPipelines::new(
+                context,
+                layouts,
+                pass,
+                &groups(&layouts.objects),
+                build,
+            )?,
+        })
+    }
+}
+
 /// What a pass drawing one object at a time has bound, so that each draw sets only what
 /// differs from the draw before: wgpu records and checks every call (about a microsecond each
 /// on a CPU), and thousands of objects can share one mesh, pipeline and texture.
@@ -301,16 +356,53 @@ pub(crate) struct BoundState<'a> {
 
 impl<'a> BoundState<'a> {
     /// Sets the pipeline of `key`, unless it is set already.
-    pub fn pipeline(
+    fn pipeline(
         &mut self,
         pass: &mut wgpu::RenderPass<'_>,
         device: &wgpu::Device,
-        pipelines: &mut FormatPipelines,
+        pipelines: &mut RunPipelines,
         key: PipelineKey,
     ) {
         if self.pipeline != Some(key) {
-            pass.set_pipeline(&pipelines.get(device, key));
+            let set = match key.instanced() {
+                true => &mut pipelines.instanced,
+                false => &mut pipelines.single,
+            };
+            pass.set_pipeline(&set.get(device, key));
             self.pipeline = Some(key);
+        }
+    }
+
+    /// Draws a run of [`SceneDraw::runs_in_order`] (its pipeline key, mesh and positions in
+    /// the draw order): one object with its uniform slot, more as one instanced draw.
+    pub fn draw_run(
+        &mut self,
+        pass: &mut wgpu::RenderPass<'_>,
+        device: &wgpu::Device,
+        pipelines: &mut RunPipelines,
+        draw: &SceneDraw<'a>,
+        (key, mesh, positions): (PipelineKey, &'a GpuMesh, Range<u32>),
+    ) {
+        let bindings = draw.bindings;
+        match &bindings.draw_order {
+            Some(order) if positions.len() > 1 => {
+                let key = PipelineKey {
+                    variant: key.variant | PipelineKey::INSTANCED,
+                    ..key
+                };
+                self.pipeline(pass, device, pipelines, key);
+                pass.set_bind_group(1, &bindings.objects, &[]);
+                pass.set_vertex_buffer(1, order.slice(..));
+                self.draw(pass, mesh, positions);
+            }
+            _ => {
+                self.pipeline(pass, device, pipelines, key);
+                for position in positions {
+                    let offset = bindings.object_offset(draw.order[position as usize]);
+                    pass.set_bind_group(1, &bindings.object, &[offset]);
+                    self.draw(pass, mesh, 0..1);
+                }
+            }
         }
     }
 
@@ -328,12 +420,7 @@ impl<'a> BoundState<'a> {
     }
 
     /// Draws `mesh` for `instances`, binding its buffers unless they are bound already.
-    pub fn draw(
-        &mut self,
-        pass: &mut wgpu::RenderPass<'_>,
-        mesh: &'a GpuMesh,
-        instances: Range<u32>,
-    ) {
+    fn draw(&mut self, pass: &mut wgpu::RenderPass<'_>, mesh: &'a GpuMesh, instances: Range<u32>) {
         if !self.mesh.is_some_and(|m| std::ptr::eq(m, mesh)) {
             mesh.bind(pass);
             self.mesh = Some(mesh);

@@ -1,5 +1,6 @@
 //! The plain pass (`shaders/plain.wgsl`): the baseline renderer the benchmark compares against,
-//! one Lambert-shaded draw per object into the same targets as the print.
+//! every object Lambert-shaded into the same targets as the print, drawn as the colour pass
+//! draws (nearest first, runs of objects sharing a mesh one instanced draw).
 
 use crate::error::Result;
 
@@ -7,14 +8,14 @@ use super::bindings::Layouts;
 use super::context::RenderContext;
 use super::meshes::POSITION_LAYOUT;
 use super::pipelines::{
-    build_pipeline, output_constants, target, triangles, BoundState, FormatPipelines, PipelineKey,
-    PipelineParts, SceneDraw,
+    build_pipeline, output_constants, target, triangles, BoundState, PipelineKey, PipelineParts,
+    RunPipelines, SceneDraw, DRAW_ORDER_LAYOUT,
 };
 use super::reference::depth_stencil;
 
 #[derive(Debug)]
 pub(crate) struct PlainPass {
-    pipelines: FormatPipelines,
+    pipelines: RunPipelines,
 }
 
 fn build(
@@ -23,17 +24,25 @@ fn build(
     layout: &wgpu::PipelineLayout,
     key: PipelineKey,
 ) -> wgpu::RenderPipeline {
+    let instanced = key.instanced();
+    let (vertex_entry, fragment_entry) = match instanced {
+        true => ("vs_plain_instanced", "fs_plain_instanced"),
+        false => ("vs_plain", "fs_plain"),
+    };
     build_pipeline(
         device,
         PipelineParts {
             label: "plain",
             layout,
             module,
-            vertex_entry: "vs_plain",
-            buffers: &[Some(POSITION_LAYOUT)],
+            vertex_entry,
+            buffers: match instanced {
+                true => &[Some(POSITION_LAYOUT), Some(DRAW_ORDER_LAYOUT)],
+                false => &[Some(POSITION_LAYOUT)],
+            },
             primitive: triangles(key.cull),
             depth_stencil: Some(depth_stencil(true, wgpu::CompareFunction::Less)),
-            fragment: Some(("fs_plain", &target(key.format, None))),
+            fragment: Some((fragment_entry, &target(key.format, None))),
             constants: &output_constants(key.format),
         },
     )
@@ -41,9 +50,8 @@ fn build(
 
 impl PlainPass {
     pub fn new(context: &RenderContext, layouts: &Layouts) -> Result<Self> {
-        let groups = [&layouts.frame, &layouts.object];
         Ok(Self {
-            pipelines: FormatPipelines::new(context, layouts, "plain", &groups, build)?,
+            pipelines: RunPipelines::new(context, layouts, "plain", &[], build)?,
         })
     }
 
@@ -57,15 +65,13 @@ impl PlainPass {
     ) {
         let bindings = draw.bindings;
         pass.set_bind_group(0, &bindings.frame, &[]);
+        let runs = draw.runs_in_order(|_, mesh| PipelineKey {
+            cull: mesh.cull,
+            ..PipelineKey::plain(format)
+        });
         let mut bound = BoundState::default();
-        for (index, _, mesh) in draw.objects() {
-            let key = PipelineKey {
-                cull: mesh.cull,
-                ..PipelineKey::plain(format)
-            };
-            bound.pipeline(pass, device, &mut self.pipelines, key);
-            pass.set_bind_group(1, &bindings.object, &[bindings.object_offset(index)]);
-            bound.draw(pass, mesh, 0..1);
+        for run in runs {
+            bound.draw_run(pass, device, &mut self.pipelines, draw, run);
         }
     }
 }

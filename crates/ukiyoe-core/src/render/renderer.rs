@@ -305,7 +305,7 @@ impl Renderer {
         self.bindings
             .write_objects(device, queue, &self.layouts, &objects);
         self.order = draw_order(scene, camera);
-        self.colour.prepare(&self.context, &self.order);
+        self.bindings.write_draw_order(&self.context, &self.order);
         Ok(())
     }
 
