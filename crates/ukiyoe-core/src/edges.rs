@@ -33,12 +33,35 @@ impl Edge {
     }
 }
 
+/// Per vertex, the smallest vertex joined to it through `edges` (a union-find, each root the
+/// smallest of its set).
+fn connected_parts(edges: &[Edge], vertex_count: usize) -> Vec<u32> {
+    let mut parent: Vec<u32> = (0..vertex_count as u32).collect();
+    fn root(parent: &mut [u32], mut v: u32) -> u32 {
+        while parent[v as usize] != v {
+            let up = parent[parent[v as usize] as usize];
+            parent[v as usize] = up;
+            v = up;
+        }
+        v
+    }
+    for e in edges {
+        let (a, b) = (root(&mut parent, e.v[0]), root(&mut parent, e.v[1]));
+        parent[a.max(b) as usize] = a.min(b);
+    }
+    (0..vertex_count as u32)
+        .map(|v| root(&mut parent, v))
+        .collect()
+}
+
 /// Edges sorted by `(v0, v1)`, with vertex → incident edges in ascending edge order.
 #[derive(Debug, Clone)]
 pub struct EdgeGraph {
     edges: Vec<Edge>,
     vertex_offsets: Vec<u32>,
     vertex_edges: Vec<u32>,
+    /// Per vertex: the smallest vertex of its connected part.
+    parts: Vec<u32>,
 }
 
 impl EdgeGraph {
@@ -92,11 +115,18 @@ impl EdgeGraph {
                 fill[v as usize] += 1;
             }
         }
+        let parts = connected_parts(&edges, vertex_count);
         Self {
             edges,
             vertex_offsets,
             vertex_edges,
+            parts,
         }
+    }
+
+    /// The connected part of vertex `v` (named by its smallest vertex), if it is a vertex.
+    pub fn part(&self, v: u32) -> Option<u32> {
+        self.parts.get(v as usize).copied()
     }
 
     /// All edges; an edge's index is its local id.

@@ -1,6 +1,6 @@
 //! ukiyoe-core: ukiyo-e woodblock-print rendering of triangle meshes, after Brown &
 //! Arandjelović (2020). Modules follow the pipeline: mesh (with its repair) → important edges → reference →
-//! scan → trace → link → chain memory → hidden lines → strips → passes.
+//! scan → trace → link → join → chain memory → hidden lines → strips → passes.
 
 pub mod camera;
 pub mod coherence;
@@ -9,6 +9,7 @@ pub mod error;
 pub mod frame;
 pub mod hidden;
 pub mod important;
+pub mod join;
 pub mod lines;
 pub mod link;
 pub mod memory;

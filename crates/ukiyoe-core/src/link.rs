@@ -12,6 +12,7 @@ use glam::{Vec2, Vec3};
 use crate::camera::{ProjectedEdge, Projector};
 use crate::edges::EdgeGraph;
 use crate::important::ImportantEdges;
+use crate::join::join_meeting_ends;
 use crate::memory::ObjectChains;
 use crate::params::LineParams;
 use crate::scan::VisibleEdges;
@@ -30,6 +31,9 @@ pub struct Polyline {
     pub edge_spans: Vec<[u32; 2]>,
     /// Per edge: true where the path runs along it from its end 1 to its end 0.
     pub edge_reversed: Vec<bool>,
+    /// Indices `k` in `edges`, ascending, where edge `k` follows edge `k - 1` across a join of
+    /// ends that met on screen only (see [`crate::join`]): no link of the mesh to make again.
+    pub image_joins: Vec<u32>,
     /// The stroke's id, kept from frame to frame while its chain persists (0 until the chain
     /// memory stage assigns it).
     pub id: u64,
@@ -64,6 +68,9 @@ impl Polyline {
         );
         let offset = self.points.len() as u32 - u32::from(joined);
         let skip = usize::from(joined);
+        let base = self.edges.len() as u32;
+        self.image_joins
+            .extend(next.image_joins.into_iter().map(|k| k + base));
         self.points.extend(next.points.into_iter().skip(skip));
         self.edges.extend(next.edges);
         self.edge_reversed.extend(next.edge_reversed);
@@ -90,6 +97,11 @@ impl Polyline {
         for span in &mut self.edge_spans {
             *span = [last - span[1], last - span[0]];
         }
+        let count = self.edges.len() as u32;
+        for k in &mut self.image_joins {
+            *k = count - *k;
+        }
+        self.image_joins.reverse();
         self.edge_arc_px.clear();
         self.edge_kinds.reverse();
         self.width_factors.reverse();
@@ -106,12 +118,15 @@ pub struct LinkParams {
     /// Longest straight gap (reference pixels) a link may bridge across skipped edges: from
     /// the polyline's end to the linked edge's end at the vertex the search reached.
     pub max_skip_px: f32,
+    /// Farthest apart (reference pixels) two outline ends may be for [`crate::join`] to join
+    /// them anew: the tracer's reach across a line, plus the pixel both ends may round into.
+    pub join_px: f32,
 }
 
 impl LinkParams {
     /// The widest gap (reference pixels) in last frame's chain that is held closed:
     /// [`HELD_GAP_SKIPS`] skips.
-    fn held_gap_px(&self) -> f32 {
+    pub(crate) fn held_gap_px(&self) -> f32 {
         HELD_GAP_SKIPS * self.max_skip_px
     }
 }
@@ -122,6 +137,7 @@ impl From<&LineParams> for LinkParams {
             depth: p.link_depth,
             max_angle_rad: p.max_link_angle_rad(),
             max_skip_px: max_skip_px(p.search_width_px, p.max_misses),
+            join_px: p.search_width_px as f32 + 1.0,
         }
     }
 }
@@ -223,6 +239,9 @@ pub struct LinkObject<'a> {
 /// rules above allow a link between their end edges, so the result does not depend on which
 /// of them was started first, and a still scene links again into the chains it gave.
 ///
+/// Last, outline polylines whose ends meet on screen but not in the mesh (a dense mesh's
+/// contour folding) are joined where they run on (see [`crate::join`]).
+///
 /// Polylines come out in the order they were started, so the next frame seeds them in the
 /// same order. Links never cross objects: each search stays in one object's graph.
 pub fn link(
@@ -248,13 +267,15 @@ pub fn link(
     if objects.iter().any(|o| o.previous.is_some()) {
         linker.join_ends();
     }
-    linker.out
+    let mut out = linker.out;
+    join_meeting_ends(objects, &mut out);
+    out
 }
 
 /// How much further than `max_angle_rad` a link of the previous frame may turn and still be
 /// made again: views that turn slowly move projected angles a little each frame, and a link
 /// near the limit would otherwise break and mend from frame to frame.
-const REPLAY_ANGLE_MARGIN_RAD: f32 = 10.0 * std::f32::consts::PI / 180.0;
+pub(crate) const REPLAY_ANGLE_MARGIN_RAD: f32 = 10.0 * std::f32::consts::PI / 180.0;
 
 /// How many lost edges of a previous chain a replayed link may step over.
 const MAX_REPLAY_SKIPS: usize = 2;
@@ -293,13 +314,24 @@ impl Piece {
 #[derive(Debug, Default)]
 struct Chain {
     pieces: Vec<Piece>,
+    /// As [`Polyline::image_joins`], indexing `pieces`.
+    image_joins: Vec<u32>,
 }
 
 impl Chain {
     fn of(piece: Piece) -> Self {
         Self {
             pieces: vec![piece],
+            image_joins: Vec::new(),
         }
+    }
+
+    /// `self` run on by `next`.
+    fn extend(&mut self, next: Chain) {
+        let base = self.pieces.len() as u32;
+        self.pieces.extend(next.pieces);
+        self.image_joins
+            .extend(next.image_joins.into_iter().map(|k| k + base));
     }
 
     fn end(&self) -> Option<Vec2> {
@@ -313,6 +345,11 @@ impl Chain {
             p.reversed = !p.reversed;
             p.touches.reverse();
         }
+        let count = self.pieces.len() as u32;
+        for k in &mut self.image_joins {
+            *k = count - *k;
+        }
+        self.image_joins.reverse();
     }
 
     /// Whether the first piece starts and the last piece ends at an edge end (so the polyline
@@ -332,6 +369,7 @@ impl Chain {
             edges: Vec::with_capacity(n),
             edge_spans: Vec::with_capacity(n),
             edge_reversed: Vec::with_capacity(n),
+            image_joins: self.image_joins,
             ..Polyline::default()
         };
         let push = |points: &mut Vec<Vec2>, p: Vec2| {
@@ -546,7 +584,7 @@ impl<'a> Linker<'a> {
                     self.follow(object, local, behind, -along, &mut back);
                     if !back.pieces.is_empty() {
                         back.reverse();
-                        back.pieces.append(&mut chain.pieces);
+                        back.extend(chain);
                         chain = back;
                     }
                 }
@@ -584,9 +622,11 @@ impl<'a> Linker<'a> {
         chain: &mut Chain,
     ) {
         let o = self.objects[object];
-        while let Some((local, near)) = self
-            .replayed(object, edge, vertex, chain)
-            .or_else(|| self.search(object, edge, vertex, direction, chain))
+        while let Some((local, near, image_join)) =
+            self.replayed(object, edge, vertex, chain).or_else(|| {
+                let (local, near) = self.search(object, edge, vertex, direction, chain)?;
+                Some((local, near, false))
+            })
         {
             let id = o.id_offset + local + 1;
             let Some(traced) = self.linkable(id) else {
@@ -603,9 +643,20 @@ impl<'a> Linker<'a> {
             for k in 0..count {
                 // Segments in travel order, from the near end outwards.
                 let k = if n == 0 { k } else { count - 1 - k };
+                let outermost = k == if n == 0 { 0 } else { count - 1 };
                 let seg = &self.settle(object, local, &traced.edge, &pieces, k);
                 let piece = Piece::of(id, seg, n);
-                if seg.touches[n] {
+                // A join of last frame's made again: its outer piece runs on from the chain's
+                // end as the join stage drew it, from where it was traced.
+                let rejoined = image_join
+                    && outermost
+                    && chain
+                        .end()
+                        .is_some_and(|e| e.distance(piece.from) <= o.params.held_gap_px());
+                if rejoined {
+                    chain.image_joins.push(chain.pieces.len() as u32);
+                }
+                if seg.touches[n] || rejoined {
                     chain.pieces.push(piece);
                     goes_on = seg.touches[f];
                 } else if seg.touches[f] {
@@ -708,11 +759,18 @@ impl<'a> Linker<'a> {
     /// the maximum angle plus [`REPLAY_ANGLE_MARGIN_RAD`] (edges shorter than a pixel have no
     /// direction). Both edges' own directions, not the direction carried along the chain, so a
     /// chain replays alike in either direction and a still scene gives back the chains it gave.
-    fn replayed(&self, object: usize, edge: u32, vertex: u32, chain: &Chain) -> Option<(u32, u32)> {
+    fn replayed(
+        &self,
+        object: usize,
+        edge: u32,
+        vertex: u32,
+        chain: &Chain,
+    ) -> Option<(u32, u32, bool)> {
         let o = self.objects[object];
         let previous = o.previous?;
         let edges = o.graph.edges();
-        let (mut next, mut n) = previous.neighbour_at(edge, edges.get(edge as usize)?.v, vertex)?;
+        let (mut next, mut n, image_join) =
+            previous.continuation_at(edge, edges.get(edge as usize)?.v, vertex)?;
         // Lost edges are stepped over as a search steps over them (and not counted against
         // the depth, as sub-pixel ones are not): an edge that drops out of the id image between
         // two drawn ones does not cut the chain, nor hand its end to another. The gap it leaves
@@ -728,7 +786,11 @@ impl<'a> Linker<'a> {
             if let Some(t) = self.linkable(id) {
                 break t;
             }
-            if skipped == MAX_REPLAY_SKIPS || self.is_used(id) || self.visible.contains(id) {
+            if image_join
+                || skipped == MAX_REPLAY_SKIPS
+                || self.is_used(id)
+                || self.visible.contains(id)
+            {
                 return None;
             }
             skipped += 1;
@@ -748,7 +810,7 @@ impl<'a> Linker<'a> {
         let at = usize::from(edges[edge as usize].v[1] == vertex);
         let arriving = self.direction(object, this.p[at] - this.p[1 - at]);
         let leaving = self.direction(object, t.edge.p[1 - n] - t.edge.p[n]);
-        turn_below(arriving, leaving, self.turns[object].replay).then_some((next, v[n]))
+        turn_below(arriving, leaving, self.turns[object].replay).then_some((next, v[n], image_join))
     }
 
     /// Whether local edge `x` belongs to a chain of the previous frame (which takes it back
@@ -1022,22 +1084,10 @@ impl Linker<'_> {
         });
     }
 
-    /// How many more of polyline `i`'s edges run the way they ran in the previous frame than
-    /// against it (0 without memory): above 0, turning it round would run it against them.
+    /// [`run_balance`] of polyline `i`: above 0, turning it round would run it against the way
+    /// its edges ran in the previous frame.
     fn balance(&self, i: usize) -> i64 {
-        let line = &self.out[i];
-        let o = self.objects[self.out_objects[i]];
-        let Some(previous) = o.previous else {
-            return 0;
-        };
-        line.edges
-            .iter()
-            .zip(&line.edge_reversed)
-            .filter_map(|(&e, &reversed)| {
-                let was = previous.travelled_reversed(e.checked_sub(o.id_offset + 1)?)?;
-                Some(if was == reversed { 1 } else { -1 })
-            })
-            .sum()
+        run_balance(&self.objects[self.out_objects[i]], &self.out[i])
     }
 
     /// The first open end of another live polyline that `end` of polyline `i` may link to
@@ -1127,9 +1177,25 @@ impl Linker<'_> {
     }
 }
 
+/// How many more of `line`'s edges (of object `o`) run the way they ran in the previous frame
+/// than against it (0 without memory).
+pub(crate) fn run_balance(o: &LinkObject<'_>, line: &Polyline) -> i64 {
+    let Some(previous) = o.previous else {
+        return 0;
+    };
+    line.edges
+        .iter()
+        .zip(&line.edge_reversed)
+        .filter_map(|(&e, &reversed)| {
+            let was = previous.travelled_reversed(e.checked_sub(o.id_offset + 1)?)?;
+            Some(if was == reversed { 1 } else { -1 })
+        })
+        .sum()
+}
+
 /// Whether the angle between `a` and `b` is below the angle whose cosine is `cos_max`;
 /// true when either has no direction.
-fn turn_below(a: Vec2, b: Vec2, cos_max: f32) -> bool {
+pub(crate) fn turn_below(a: Vec2, b: Vec2, cos_max: f32) -> bool {
     let (la, lb) = (a.length(), b.length());
     if la <= NO_DIRECTION_PX || lb <= NO_DIRECTION_PX {
         return true;
@@ -1145,6 +1211,7 @@ mod tests {
     use glam::{Mat4, Vec3};
 
     use crate::camera::{Camera, PixelGrid, ProjectedEdge, Projection};
+    use crate::important::kind;
     use crate::lines::ObjectEdges;
     use crate::memory::tests::flat;
     use crate::memory::{ChainMemory, ObjectChains};
@@ -1166,6 +1233,7 @@ mod tests {
             depth,
             max_angle_rad: max_angle_deg.to_radians(),
             max_skip_px: max_skip_px(TRACE.search_width_px, TRACE.max_misses),
+            join_px: TRACE.search_width_px as f32 + 1.0,
         }
     }
 
@@ -1204,11 +1272,22 @@ mod tests {
 
         /// Adds a flat object whose edges `important` (vertex pairs) are important.
         fn add(&mut self, points: &[[f32; 2]], triangles: &[[u32; 3]], important: &[(u32, u32)]) {
+            self.add_kind(points, triangles, important, kind::BOUNDARY);
+        }
+
+        /// [`Scenario::add`], the important edges of kind `flag`.
+        fn add_kind(
+            &mut self,
+            points: &[[f32; 2]],
+            triangles: &[[u32; 3]],
+            important: &[(u32, u32)],
+            flag: u8,
+        ) {
             let positions: Vec<[f32; 3]> = points.iter().map(|p| [p[0], p[1], 0.0]).collect();
             let mesh = Mesh::new(&positions, triangles).unwrap();
             let mut flags = vec![0u8; mesh.edges().len()];
             for &(a, b) in important {
-                flags[local(&mesh, a, b) as usize] = 1;
+                flags[local(&mesh, a, b) as usize] = flag;
             }
             let ids = (0..flags.len() as u32)
                 .filter(|&e| flags[e as usize] != 0)
@@ -1884,5 +1963,105 @@ mod tests {
     fn depth_0_links_nothing() {
         let s = painted_chain();
         assert_eq!(s.link(params(0, 90.0)).len(), 3);
+    }
+
+    /// Two important edges of kind `flag`: 0–1 along row 8 from x = 2 to 20, and 2–3 from
+    /// `b[0]` to `b[1]`, joined only through unimportant faces (`connected`) or not at all:
+    /// pieces of one outline that meet on screen but not in the mesh.
+    fn pieces_apart(b: [[f32; 2]; 2], flag: u8, connected: bool) -> Scenario {
+        let mut s = Scenario::new();
+        let points = [
+            [2.0, 8.0],
+            [20.0, 8.0],
+            b[0],
+            b[1],
+            [2.0, 20.0],
+            [40.0, 24.0],
+            [21.0, 26.0],
+        ];
+        let bridged: &[[u32; 3]] = &[[0, 1, 4], [1, 6, 4], [1, 2, 6], [2, 5, 6], [2, 3, 5]];
+        let apart: &[[u32; 3]] = &[[0, 1, 4], [2, 3, 5]];
+        let triangles = if connected { bridged } else { apart };
+        s.add_kind(&points, triangles, &[(0, 1), (2, 3)], flag);
+        s.paint(0, 0, 1);
+        s.paint(0, 2, 3);
+        s
+    }
+
+    /// [`pieces_apart`], the second piece starting 1.5 px beyond vertex 1 and running to
+    /// `b_end`.
+    fn meeting_pieces(b_end: [f32; 2], flag: u8, connected: bool) -> Scenario {
+        pieces_apart([[21.5, 8.0], b_end], flag, connected)
+    }
+
+    #[test]
+    fn outline_pieces_that_meet_on_screen_are_one_stroke() {
+        let s = meeting_pieces([40.0, 8.0], kind::SILHOUETTE, true);
+        let lines = s.link(params(3, 30.0));
+        assert_eq!(lines.len(), 1, "{lines:?}");
+        assert_eq!(lines[0].edges, vec![s.global(0, 0, 1), s.global(0, 2, 3)]);
+        assert_eq!(
+            lines[0].points,
+            vec![pt(2.0, 8.0), pt(20.0, 8.0), pt(21.5, 8.0), pt(40.0, 8.0)]
+        );
+    }
+
+    #[test]
+    fn meeting_ends_that_turn_or_lie_on_creases_or_other_parts_stay_apart() {
+        let cases = [
+            (
+                "a right angle",
+                meeting_pieces([21.5, 28.0], kind::SILHOUETTE, true),
+            ),
+            ("creases", meeting_pieces([40.0, 8.0], kind::CREASE, true)),
+            (
+                "separate parts",
+                meeting_pieces([40.0, 8.0], kind::SILHOUETTE, false),
+            ),
+        ];
+        for (case, s) in cases {
+            assert_eq!(s.link(params(3, 30.0)).len(), 2, "{case}");
+        }
+    }
+
+    #[test]
+    fn ends_side_by_side_are_not_joined_back_over_themselves() {
+        let s = pieces_apart([[19.0, 10.0], [40.0, 10.0]], kind::SILHOUETTE, true);
+        assert_eq!(s.link(params(3, 30.0)).len(), 2);
+    }
+
+    #[test]
+    fn a_joined_outline_seen_again_is_the_same_stroke_marked_as_an_image_join() {
+        let s = meeting_pieces([40.0, 8.0], kind::SILHOUETTE, true);
+        let first = s.link(params(3, 30.0));
+        assert_eq!(first[0].image_joins, vec![1]);
+        let again = s.link_after(params(3, 30.0), &first);
+        assert_eq!(paths(&again), paths(&first));
+        assert_eq!(again[0].image_joins, vec![1]);
+    }
+
+    #[test]
+    fn a_join_of_last_frame_holds_across_a_gap_too_wide_for_a_new_one() {
+        let near = meeting_pieces([40.0, 8.0], kind::SILHOUETTE, true);
+        let joined = near.link(params(3, 30.0));
+        assert_eq!(joined.len(), 1);
+        // The second piece's near end 3.5 px from the first's: beyond a new join's reach (the
+        // search width + 1 = 2 px here), within a held one's.
+        let apart = pieces_apart([[23.5, 8.0], [40.0, 8.0]], kind::SILHOUETTE, true);
+        assert_eq!(apart.link(params(3, 30.0)).len(), 2);
+        let held = apart.link_after(params(3, 30.0), &joined);
+        assert_eq!(held.len(), 1, "{held:?}");
+        assert_eq!(held[0].image_joins, vec![1]);
+    }
+
+    #[test]
+    fn image_joins_follow_a_polyline_turned_round_and_appended() {
+        let s = meeting_pieces([40.0, 8.0], kind::SILHOUETTE, true);
+        let mut line = s.link(params(3, 30.0)).remove(0);
+        line.reverse();
+        assert_eq!(line.image_joins, vec![1]);
+        let mut head = line.clone();
+        head.append(line);
+        assert_eq!(head.image_joins, vec![1, 3]);
     }
 }

@@ -10,9 +10,10 @@
 //! so that they keep their place along the brush. An end on the same edge as last frame stays
 //! where it was along the edge while the traced end is within [`END_HOLD_PX`] of it, and
 //! otherwise follows it at that distance, a few pixels a frame at most; an end that grew past
-//! its old edge comes out along the new edges as slowly. A short chain that
-//! shares no edge with the frame before waits a frame before it is drawn, so pieces of an
-//! outline that flash into the id image for one frame do not blink.
+//! its old edge comes out along the new edges at that pace or half of what it withholds a
+//! frame, whichever is more, so a growing outline's ink is held back a frame or two, not more.
+//! A short chain that shares no edge with the frame before waits a frame before it is drawn,
+//! so pieces of an outline that flash into the id image for one frame do not blink.
 
 use glam::Vec2;
 
@@ -47,13 +48,21 @@ const NEW_CHAIN_FRAMES: u32 = 3;
 /// traced place wavers by more than the hold follows it this slowly, so it does not jump.
 const END_STEP_PX: f32 = 2.0;
 
+/// The share of what a grown end still withholds that it gives out each frame, at the least
+/// (and at least [`END_STEP_PX`]): a stroke whose outline grows faster than the step, as at a
+/// 1° orbit, would otherwise withhold the ink for many frames. At 1° steps (640×360) it took
+/// the bunny's recall in motion from 0.988 to 0.994 at azimuth 120 (fresh: 0.994) and the
+/// cow's from 0.979 to 0.991 at 240 (0.995); at 0.25°, ends moving > 3 px went 2.91 → 3.23 a
+/// frame on spot and 7.80 → 9.26 on the trumpet.
+const GROWTH_CATCH_UP: f32 = 0.5;
+
 /// Beyond this (output pixels along the edge) an end has moved for real (its visible part
 /// grew or shrank) and is taken as traced.
 const END_SNAP_PX: f32 = 8.0;
 
 /// A chain that grew at an end by more than this (output pixels of path) since last frame is
-/// drawn as traced; less, and its end comes out along the new edges at most
-/// [`END_STEP_PX`] a frame, [`END_HOLD_PX`] behind the traced end.
+/// drawn as traced; less, and its end comes out along the new edges (see `hold_growth`),
+/// [`END_HOLD_PX`] behind the traced end.
 const GROWTH_SNAP_PX: f32 = 32.0;
 
 /// How many edges (from an end inwards) are looked through for the edge a chain ended on
@@ -102,6 +111,8 @@ pub struct RememberedChain {
     pub stretch: f32,
     /// Per edge: the arc length (output pixels) from the first point to where its part began.
     pub arc_px: Vec<f32>,
+    /// Where it ran across joins of ends that met on screen only ([`Polyline::image_joins`]).
+    pub image_joins: Vec<u32>,
     /// Whether it was drawn (long enough).
     pub drawn: bool,
     /// How many frames in a row it has been remembered (1: it was new).
@@ -175,19 +186,52 @@ impl ObjectChains {
     /// The neighbour that local edge `edge` had in its previous chain at its end vertex
     /// `vertex` (`ends` are the edge's two vertices), if any, with the end of the neighbour
     /// (0 or 1) that the chain met there: a chain run the other way meets it where it left.
+    /// Only links of the mesh: see [`ObjectChains::continuation_at`] for image joins too.
     pub fn neighbour_at(&self, edge: u32, ends: [u32; 2], vertex: u32) -> Option<(u32, usize)> {
-        self.places_of(edge).find_map(|(c, k)| {
-            let chain = &self.chains[c];
-            // The end the chain entered the edge from.
-            let entry = if chain.reversed[k] { ends[1] } else { ends[0] };
-            if vertex == entry {
-                let j = k.checked_sub(1)?;
-                Some((chain.edges[j], usize::from(!chain.reversed[j])))
-            } else {
-                let j = k + 1;
-                Some((*chain.edges.get(j)?, usize::from(chain.reversed[j])))
-            }
-        })
+        self.places_of(edge)
+            .find_map(|(c, k)| match self.link_at(c, k, ends, vertex)? {
+                (next, n, false) => Some((next, n)),
+                _ => None,
+            })
+    }
+
+    /// [`ObjectChains::neighbour_at`], or the edge the chain went on to there across a join of
+    /// ends that met on screen (then true).
+    pub fn continuation_at(
+        &self,
+        edge: u32,
+        ends: [u32; 2],
+        vertex: u32,
+    ) -> Option<(u32, usize, bool)> {
+        self.places_of(edge)
+            .find_map(|(c, k)| self.link_at(c, k, ends, vertex))
+    }
+
+    /// Where chain `c` went on from its `k`th edge (with vertices `ends`) at `vertex`: the
+    /// neighbour, its end the chain met, and whether that was an image join.
+    fn link_at(
+        &self,
+        c: usize,
+        k: usize,
+        ends: [u32; 2],
+        vertex: u32,
+    ) -> Option<(u32, usize, bool)> {
+        let chain = &self.chains[c];
+        // The end the chain entered the edge from.
+        let entry = if chain.reversed[k] { ends[1] } else { ends[0] };
+        let joined_at = |j: usize| chain.image_joins.binary_search(&(j as u32)).is_ok();
+        if vertex == entry {
+            let j = k.checked_sub(1)?;
+            Some((
+                chain.edges[j],
+                usize::from(!chain.reversed[j]),
+                joined_at(k),
+            ))
+        } else {
+            let j = k + 1;
+            let next = *chain.edges.get(j)?;
+            Some((next, usize::from(chain.reversed[j]), joined_at(j)))
+        }
     }
 
     /// Whether the first chain holding local edge `edge` ran along it from its end 1.
@@ -200,6 +244,32 @@ impl ObjectChains {
     pub fn in_one_piece(&self, edge: u32) -> bool {
         let mut places = self.places_of(edge);
         places.next().is_some() && places.next().is_none()
+    }
+
+    /// Whether a chain ran across an image join from one of local edges `from` to one of
+    /// `to`, each within `window` edges of it.
+    pub fn image_joined(&self, from: &[u32], to: &[u32], window: usize) -> bool {
+        let near = |k: usize, seam: usize| {
+            if k < seam {
+                (seam - k <= window).then_some(false)
+            } else {
+                (k - seam < window).then_some(true)
+            }
+        };
+        from.iter().any(|&a| {
+            self.places_of(a).any(|(c, k)| {
+                self.chains[c].image_joins.iter().any(|&seam| {
+                    let seam = seam as usize;
+                    let Some(after) = near(k, seam) else {
+                        return false;
+                    };
+                    to.iter().any(|&b| {
+                        self.places_of(b)
+                            .any(|(d, m)| d == c && near(m, seam) == Some(!after))
+                    })
+                })
+            })
+        })
     }
 
     /// Whether local edge `edge` was in one of the chains.
@@ -424,6 +494,7 @@ impl ChainMemory {
                     origin_px: origin,
                     stretch,
                     arc_px: arc,
+                    image_joins: p.image_joins.clone(),
                     drawn: false,
                     frames: match (matched, previous) {
                         (Some(c), Some(previous)) => previous.chains[c].frames + 1,
@@ -565,7 +636,8 @@ struct Growth<'a> {
 /// Where a chain has grown at its `side` end past the edge it ended on last frame (the first
 /// edge from that end for which `was_end` holds, projected to `ab`, where the end lay at
 /// fraction `held`) into edges no stroke drew then, cuts it so that its end comes out from where
-/// it was at most [`END_STEP_PX`] a frame, staying [`END_HOLD_PX`] behind the traced end;
+/// it was by [`END_STEP_PX`] or [`GROWTH_CATCH_UP`] of what it withholds a frame, whichever is
+/// more, staying [`END_HOLD_PX`] behind the traced end;
 /// growth beyond [`GROWTH_SNAP_PX`] is taken as traced. (Joined to another chain, it keeps
 /// what that one drew.) Where that edge is no longer in the chain but its path passes within
 /// [`END_HOLD_PX`] of the old end (`old_end`), the end comes out from there alike.
@@ -637,7 +709,11 @@ fn hold_growth(
     {
         return;
     }
-    cut_last(p, was + (grown - END_HOLD_PX).clamp(0.0, END_STEP_PX));
+    let behind = (grown - END_HOLD_PX).max(0.0);
+    cut_last(
+        p,
+        was + behind.min(END_STEP_PX.max(GROWTH_CATCH_UP * behind)),
+    );
 }
 
 /// Shortens `p` to its first `keep` pixels of path (the last point moved to that place), with
@@ -669,6 +745,7 @@ fn cut_last(p: &mut Polyline, keep: f32) {
                 .count()
                 .max(1);
             p.edges.truncate(kept);
+            p.image_joins.retain(|&k| (k as usize) < kept);
             p.edge_reversed.truncate(kept);
             p.edge_spans.truncate(kept);
             if let Some(span) = p.edge_spans.last_mut() {
@@ -970,13 +1047,14 @@ pub(crate) mod tests {
         assert_eq!((first[0].id, first[0].arc_origin_px), (1, 0.0));
         assert_eq!(first[0].edge_arc_px, vec![0.0, 10.0, 20.0]);
         // One more edge in front: the old edges keep their coordinates, and the head comes
-        // out along the new edge a step a frame.
+        // out along the new edge by half of what it withholds (10 px less the hold).
         let mut second = vec![line(10.0, &[2, 3, 4, 5])];
         memory.carry(&scene, &edges(), &flat(&scene), &mut second);
+        let step = END_STEP_PX.max(GROWTH_CATCH_UP * (10.0 - END_HOLD_PX));
         assert_eq!(second[0].id, 1);
-        assert_eq!(second[0].points[0].x, 20.0 - END_STEP_PX);
-        assert_eq!(second[0].arc_origin_px, -END_STEP_PX);
-        assert_eq!(second[0].edge_arc_px, vec![-END_STEP_PX, 0.0, 10.0, 20.0]);
+        assert_eq!(second[0].points[0].x, 20.0 - step);
+        assert_eq!(second[0].arc_origin_px, -step);
+        assert_eq!(second[0].edge_arc_px, vec![-step, 0.0, 10.0, 20.0]);
         // The chain is 1, 2, 3, 4 (local ids), travelled from each edge's end 0.
         let previous = memory.previous(0, &scene.objects[0]).unwrap();
         let ends = scene.objects[0].mesh.edges().edges()[2].v;
@@ -986,7 +1064,7 @@ pub(crate) mod tests {
     }
 
     #[test]
-    fn a_grown_end_comes_out_a_step_a_frame_unless_it_grew_far_or_joined_a_drawn_chain() {
+    fn a_grown_end_comes_out_in_a_few_frames_unless_it_grew_far_or_joined_a_drawn_chain() {
         let scene = scene();
         // The edges from x = 10 k to 10 k + 10.
         let strip: Vec<u32> = (0..5).map(|k| edge_between(&scene, k, k + 1)).collect();
@@ -999,12 +1077,18 @@ pub(crate) mod tests {
         };
         let mut memory = ChainMemory::default();
         assert_eq!(head_after(traced(4), &mut memory), (40.0, 1));
-        // Grown by two edges (20 px): out by a step a frame, the hold behind at the last.
-        assert_eq!(head_after(traced(2), &mut memory), (38.0, 2));
-        for x in [36.0, 34.0, 32.0, 30.0, 28.0, 26.0, 24.0, 22.0] {
-            assert_eq!(head_after(traced(2), &mut memory).0, x);
+        // Grown by two edges (20 px): out by half of what it withholds (18 px) a frame or a
+        // step, whichever is more, until the hold behind the traced end.
+        let xs: Vec<f32> = (0..6)
+            .map(|_| head_after(traced(2), &mut memory).0)
+            .collect();
+        assert!((xs[0] - 31.0).abs() < 1e-4, "{xs:?}");
+        for w in xs.windows(2) {
+            let withheld = w[0] - 22.0;
+            assert!(w[1] <= w[0] - END_STEP_PX.min(withheld) + 1e-4, "{xs:?}");
         }
-        assert_eq!(head_after(traced(2), &mut memory), (22.0, 3));
+        assert!(xs[4..].iter().all(|&x| (x - 22.0).abs() < 1e-4), "{xs:?}");
+        assert_eq!(head_after(traced(2), &mut memory).1, 3);
         // Farther than the snap in one frame: taken as traced.
         let mut memory = ChainMemory::default();
         let mut short = traced(4);
@@ -1045,7 +1129,8 @@ pub(crate) mod tests {
         memory.carry(&scene, &edges(), &flat(&scene), &mut first);
         memory.set_drawn([first[0].id]);
         // Now the path leaves the edge it ended on (2–3) for 2–8–3, through the old end at
-        // x = 30, and on along 3–4: the end comes out from x = 30 a step a frame.
+        // x = 30, and on along 3–4: the end comes out from x = 30, by half of the 8 px it
+        // withholds.
         let mut second = vec![along(
             &[(0, 1), (1, 2), (2, 8), (8, 3), (3, 4)],
             &[
@@ -1061,7 +1146,10 @@ pub(crate) mod tests {
         assert_eq!(second[0].id, first[0].id);
         assert_eq!(
             *second[0].points.last().unwrap(),
-            Vec2::new(30.0 + END_STEP_PX, 0.0)
+            Vec2::new(
+                30.0 + END_STEP_PX.max(GROWTH_CATCH_UP * (10.0 - END_HOLD_PX)),
+                0.0
+            )
         );
     }
 
@@ -1171,6 +1259,7 @@ pub(crate) mod tests {
             origin_px: 0.0,
             stretch,
             arc_px,
+            image_joins: Vec::new(),
             drawn: true,
             frames: 2,
             ends_along: [None, None],
