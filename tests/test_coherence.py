@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import ukiyoe as ue
 from conftest import SMALL, cube_arrays, cube_scene, get_model, torus_and_box_scene
-from ukiyoe.coherence import icosphere, measure, motion_cameras
+from ukiyoe.coherence import against_fresh, icosphere, measure, motion_cameras
 
 
 def _orbit(scene: ue.Scene, frames: int, step_deg: float, aspect: float) -> list[ue.Camera]:
@@ -218,3 +218,29 @@ def test_the_measures_see_a_break_and_a_reversal() -> None:
     with pytest.raises(ValueError, match="edge_arc_px"):
         bad = ue.Stroke(0, steady[0].points, steady[0].edges, 3.0, (0, 0, 0), 1, 0.0)
         measure([[bad], [bad]])
+
+
+def test_against_fresh_sees_withheld_ink_and_an_opened_break() -> None:
+    silhouette = np.array([4], np.uint8)
+
+    def outline(*runs: tuple[float, float]) -> list[ue.Stroke]:
+        return [
+            ue.Stroke(
+                0,
+                np.array([[x0, 20.0], [x1, 20.0]], np.float32),
+                np.array([1], np.uint32),
+                3.0,
+                (0, 0, 0),
+                edge_kinds=silhouette,
+            )
+            for x0, x1 in runs
+        ]
+
+    fresh = [outline((10.0, 110.0))]
+    whole = against_fresh([outline((10.0, 110.0))], fresh, (160, 90))
+    assert (whole.recall, whole.outline_gaps_per_1000px, whole.ink) == (1.0, 0.0, 1.0)
+    # A 20 px break in the middle, and the last 10 px withheld.
+    broken = against_fresh([outline((10.0, 50.0), (70.0, 100.0))], fresh, (160, 90))
+    assert 0.70 < broken.recall < 0.80
+    assert broken.outline_gaps_per_1000px == pytest.approx(20.0)
+    assert broken.ink == pytest.approx(0.7)

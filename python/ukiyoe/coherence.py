@@ -16,6 +16,10 @@ edge ids are measured alike:
 - ``slide``: how far the brush coordinate (:attr:`Stroke.edge_arc_px`) of a shared edge moved
   between the two frames, median and 95th percentile in pixels.
 
+:func:`against_fresh` compares a coherent renderer's frames with fresh (stateless) frames of the
+same views: how much of their ink it draws (within 2 px), how many breaks it opens in their
+outline, and its stroke length against theirs.
+
 :func:`run_coherence` renders motions of the shared models (camera orbit, object turning under
 a fixed camera, camera dolly) with both renderer modes; :func:`run_tessellation` renders an
 icosphere from 20k to 1.3M triangles and counts its outline's strokes and ink.
@@ -39,10 +43,12 @@ from .renderer import Renderer
 from .scene import Mesh, Scene
 
 __all__ = [
+    "AgainstFresh",
     "Coherence",
     "CoherenceResult",
     "TessellationResult",
     "MOTIONS",
+    "against_fresh",
     "measure",
     "motion_cameras",
     "run_coherence",
@@ -84,6 +90,82 @@ def measure(frames: Sequence[Sequence[Stroke]], *, end_tolerance_px: float = 3.0
 
 
 @dataclass(frozen=True)
+class AgainstFresh:
+    """A coherent renderer's frames against fresh (stateless) frames of the same views, over a
+    sequence (see :func:`against_fresh`)."""
+
+    recall: float
+    """Of points every pixel along the fresh frames' strokes, the share within
+    ``tolerance_px`` of a stroke of the coherent frame."""
+    outline_gaps_per_1000px: float
+    """Runs of such points along the fresh frames' silhouette strokes farther than that, per
+    1000 px of fresh silhouette: breaks in the outline that motion opened."""
+    ink: float
+    """The coherent frames' stroke length over the fresh frames'."""
+
+
+def _covered(strokes: Sequence[Stroke], size: tuple[int, int], tolerance_px: float) -> np.ndarray:
+    """An (height, width) mask of the pixels within ``tolerance_px`` of ``strokes``."""
+    width, height = size
+    mask = np.zeros((height + 1, width + 1), dtype=bool)
+    for points in _along([s.points for s in strokes], 0.5):
+        x = np.clip(points[:, 0].astype(np.int64), 0, width)
+        y = np.clip(points[:, 1].astype(np.int64), 0, height)
+        mask[y, x] = True
+    reach = int(np.ceil(tolerance_px))
+    grown = np.zeros_like(mask)
+    for dy in range(-reach, reach + 1):
+        for dx in range(-reach, reach + 1):
+            if dx * dx + dy * dy <= tolerance_px * tolerance_px:
+                grown |= np.roll(np.roll(mask, dy, axis=0), dx, axis=1)
+    return grown
+
+
+def _along(polylines: Iterable[np.ndarray], step_px: float) -> Iterable[np.ndarray]:
+    """Points every ``step_px`` along each polyline, one array per polyline."""
+    for p in polylines:
+        p = np.asarray(p, dtype=np.float64)
+        if len(p) < 2:
+            continue
+        d = np.hypot(*np.diff(p, axis=0).T)
+        arc = np.concatenate([[0.0], np.cumsum(d)])
+        t = np.arange(0.0, arc[-1] + step_px / 2, step_px)
+        yield np.stack([np.interp(t, arc, p[:, 0]), np.interp(t, arc, p[:, 1])], axis=1)
+
+
+def against_fresh(
+    coherent: Sequence[Sequence[Stroke]],
+    fresh: Sequence[Sequence[Stroke]],
+    size: tuple[int, int],
+    *,
+    tolerance_px: float = 2.0,
+) -> AgainstFresh:
+    """Compares each coherent frame's strokes with a fresh frame's of the same view."""
+    hits = points = gaps = 0
+    outline = ink_coherent = ink_fresh = 0.0
+    for moved, still in zip(coherent, fresh):
+        covered = _covered(moved, size, tolerance_px)
+        ink_coherent += sum(s.length_px for s in moved)
+        ink_fresh += sum(s.length_px for s in still)
+        for stroke in still:
+            for samples in _along([stroke.points], 1.0):
+                x = np.clip(samples[:, 0].astype(np.int64), 0, size[0])
+                y = np.clip(samples[:, 1].astype(np.int64), 0, size[1])
+                hit = covered[y, x]
+                hits += int(hit.sum())
+                points += len(hit)
+                if stroke.kind == "silhouette":
+                    outline += stroke.length_px
+                    gaps += int(np.count_nonzero(np.diff(hit.astype(np.int8)) == -1))
+                    gaps += int(not hit[0])
+    return AgainstFresh(
+        hits / max(points, 1),
+        1000.0 * gaps / max(outline, 1e-9),
+        ink_coherent / max(ink_fresh, 1e-9),
+    )
+
+
+@dataclass(frozen=True)
 class CoherenceResult:
     """One model, motion, step and renderer mode."""
 
@@ -93,6 +175,8 @@ class CoherenceResult:
     coherent: bool
     strokes: float
     coherence: Coherence
+    against_fresh: AgainstFresh | None = None
+    """For a coherent renderer: its frames against the stateless ones of the same views."""
 
 
 def _turned(scene: Scene, angle_deg: float, originals: list[np.ndarray]) -> None:
@@ -162,6 +246,7 @@ def run_coherence(
         scene = _model_scene(path)
         for motion in motions:
             for step in steps:
+                fresh: list[tuple[Stroke, ...]] = []
                 for coherent in (False, True):
                     renderer = Renderer(width, height, coherent=coherent)
                     sequence = [
@@ -176,8 +261,10 @@ def run_coherence(
                             coherent,
                             float(np.mean([len(s) for s in sequence])),
                             measure(sequence),
+                            against_fresh(sequence, fresh, size) if coherent else None,
                         )
                     )
+                    fresh = sequence
     return results
 
 
@@ -185,7 +272,8 @@ def format_coherence(results: Sequence[CoherenceResult]) -> str:
     """A plain-text table, one row per result."""
     header = (
         f"{'model':<10} {'motion':<6} {'step':>5} {'mode':<9} {'strokes':>7} {'links':>7} "
-        f"{'chain':>6} {'ends>3px':>8} {'share':>6} {'rev':>4} {'slide50':>7} {'slide95':>7}"
+        f"{'chain':>6} {'ends>3px':>8} {'share':>6} {'rev':>4} {'slide50':>7} {'slide95':>7} "
+        f"{'recall':>6} {'gaps':>5} {'ink':>5}"
     )
     lines = [header, "-" * len(header)]
     for r in results:
@@ -195,13 +283,21 @@ def format_coherence(results: Sequence[CoherenceResult]) -> str:
             f"{'coherent' if r.coherent else 'stateless':<9} {r.strokes:>7.1f} "
             f"{100 * c.links_kept:>6.2f}% {100 * c.same_chain:>5.1f}% "
             f"{c.ends_moved_per_frame:>8.2f} {100 * c.ends_moved:>5.2f}% {c.reversed:>4} "
-            f"{c.slide_median_px:>7.2f} {c.slide_p95_px:>7.2f}"
+            f"{c.slide_median_px:>7.2f} {c.slide_p95_px:>7.2f} "
+            + (
+                f"{r.against_fresh.recall:>6.3f} {r.against_fresh.outline_gaps_per_1000px:>5.2f} "
+                f"{r.against_fresh.ink:>5.3f}"
+                if r.against_fresh is not None
+                else f"{'-':>6} {'-':>5} {'-':>5}"
+            )
         )
     lines.append(
         "(links = links kept; chain = edges in the same chain; ends>3px = stroke ends per frame "
         "with no end of the frame before within 3 px, share = of all ends; rev = reversed "
-        "strokes; slide = brush coordinate slide of shared edges, px; step in degrees, dolly in "
-        "% of the distance)"
+        "strokes; slide = brush coordinate slide of shared edges, px; recall, gaps and ink "
+        "against the stateless frames of the same views: the share of their stroke pixels "
+        "within 2 px of a coherent stroke, breaks in their silhouette strokes per 1000 px, the "
+        "stroke length; step in degrees, dolly in % of the distance)"
     )
     return "\n".join(lines)
 
