@@ -9,8 +9,8 @@
 //! shortest dropped. Here the ends themselves are matched: two free silhouette ends of one
 //! connected part of the mesh, not on edges that meet (those are the linker's), within
 //! [`crate::link::LinkParams::join_px`], whose directions (measured over [`TANGENT_SPAN_PX`],
-//! across the zig-zag) turn by less than the link angle, with the gap between them running that
-//! way too. Pairs joined last frame come first, then the nearest; each end is joined once,
+//! across the zig-zag) turn by less than half the link angle, with the gap between them running
+//! that way too. Pairs joined last frame come first, then the nearest; each end is joined once,
 //! never into a loop, so the result depends on the polylines and the memory alone. A pair
 //! joined last frame (see [`crate::memory::ObjectChains::image_joined`]) holds within the reach
 //! and angle of a replayed link, and its parts keep the direction they ran. The joins are
