@@ -85,7 +85,7 @@ fn bench_important_edges(c: &mut Criterion) {
 fn bench_analysis(c: &mut Criterion) {
     let mut group = configured(c, "analysis_720p");
     let output = grid(1280, 720);
-    for name in ["teapot", "trumpet"] {
+    for name in ["teapot", "trumpet", "stanford-bunny"] {
         let Some(mesh) = load(name) else {
             continue;
         };
