@@ -1,6 +1,6 @@
 //! Join (beyond the paper): outline polylines of one object whose ends meet in the image,
 //! running on in the same direction, are joined into one, after the graph search of
-//! [`crate::link`].
+//! [`crate::link`] (the driver, [`crate::lines::link_traced`], runs one after the other).
 //!
 //! On a dense or scanned mesh the silhouette edges zig-zag and fold over one another: the
 //! visible outline is made of pieces of the contour that touch on screen but lie far apart in

@@ -11,6 +11,7 @@ use crate::error::{Error, Result};
 use crate::frame::{ms_since, Timings};
 use crate::hidden::{arc_at_edges, hidden_polylines};
 use crate::important::{important_edges, ImportantEdges};
+use crate::join::join_meeting_ends;
 use crate::link::{link, LinkObject, LinkParams, Polyline, VertexPixels};
 use crate::memory::ChainMemory;
 use crate::mesh::Mesh;
@@ -166,7 +167,8 @@ pub fn trace_visible(
 }
 
 /// Links traced edges into polylines (pixels of `grid`, the id image's), each object with its
-/// own params, following edges shorter than a pixel by their projection. With `memory`, each
+/// own params, following edges shorter than a pixel by their projection, then joins outline
+/// pieces that meet on screen (see [`crate::join`]). With `memory`, each
 /// object's chains of the previous frame seed and steer the linking (see [`link`]); without,
 /// it depends on scene and camera alone.
 pub fn link_traced(
@@ -197,7 +199,9 @@ pub fn link_traced(
             })
         })
         .collect();
-    link(&objects, traced, visible)
+    let mut linked = link(&objects, traced, visible);
+    join_meeting_ends(&objects, &mut linked);
+    linked
 }
 
 /// Polylines moved from `reference` to `output` pixels (x and y scaled separately), in place.

@@ -12,7 +12,6 @@ use glam::{Vec2, Vec3};
 use crate::camera::{ProjectedEdge, Projector};
 use crate::edges::EdgeGraph;
 use crate::important::ImportantEdges;
-use crate::join::join_meeting_ends;
 use crate::memory::ObjectChains;
 use crate::params::LineParams;
 use crate::scan::VisibleEdges;
@@ -239,9 +238,6 @@ pub struct LinkObject<'a> {
 /// rules above allow a link between their end edges, so the result does not depend on which
 /// of them was started first, and a still scene links again into the chains it gave.
 ///
-/// Last, outline polylines whose ends meet on screen but not in the mesh (a dense mesh's
-/// contour folding) are joined where they run on (see [`crate::join`]).
-///
 /// Polylines come out in the order they were started, so the next frame seeds them in the
 /// same order. Links never cross objects: each search stays in one object's graph.
 pub fn link(
@@ -267,9 +263,7 @@ pub fn link(
     if objects.iter().any(|o| o.previous.is_some()) {
         linker.join_ends();
     }
-    let mut out = linker.out;
-    join_meeting_ends(objects, &mut out);
-    out
+    linker.out
 }
 
 /// How much further than `max_angle_rad` a link of the previous frame may turn and still be
@@ -1212,6 +1206,7 @@ mod tests {
 
     use crate::camera::{Camera, PixelGrid, ProjectedEdge, Projection};
     use crate::important::kind;
+    use crate::join::join_meeting_ends;
     use crate::lines::ObjectEdges;
     use crate::memory::tests::flat;
     use crate::memory::{ChainMemory, ObjectChains};
@@ -1332,7 +1327,8 @@ mod tests {
             }
         }
 
-        /// Scans, traces every visible edge and links, checking on the way that every traced
+        /// Scans, traces every visible edge, links and joins (as [`crate::lines::link_traced`]
+        /// does), checking on the way that every traced
         /// segment lands in exactly one polyline (or, with remembered chains, with the other
         /// pieces of its edge) and no polyline mixes objects.
         fn link(&self, params: LinkParams) -> Vec<Polyline> {
@@ -1399,7 +1395,8 @@ mod tests {
                     previous: previous.get(i).copied().flatten(),
                 })
                 .collect();
-            let polylines = link(&objects, &traced, &visible);
+            let mut polylines = link(&objects, &traced, &visible);
+            join_meeting_ends(&objects, &mut polylines);
             for t in traced.iter() {
                 let uses = polylines
                     .iter()
