@@ -24,7 +24,7 @@ from hidden_fidelity import CREASE_DEG, MODELS, TOLERANCE_PX, oracle_camera, ora
 
 def ink_px(frame: ue.Frame) -> float:
     """The length of every stroke of ``frame``, in output pixels."""
-    return sum(float(np.hypot(*np.diff(s.points, axis=0).T).sum()) for s in frame.strokes)
+    return sum(s.length_px for s in frame.strokes)
 
 
 def main(argv: list[str]) -> int:

@@ -20,8 +20,8 @@ def _oracle():  # type: ignore[no-untyped-def]
     return hidden_fidelity.oracle_modules()
 
 
-def _outline(frame: ue.Frame) -> list[np.ndarray]:
-    return [s.points for s in frame.strokes if s.kind == "silhouette"]
+def _outline(frame: ue.Frame) -> list[ue.Stroke]:
+    return [s for s in frame.strokes if s.kind == "silhouette"]
 
 
 def test_the_bunnys_outline_is_long_strokes_with_few_gaps(gpu: ue.AdapterInfo) -> None:
@@ -41,7 +41,7 @@ def test_the_bunnys_outline_is_long_strokes_with_few_gaps(gpu: ue.AdapterInfo) -
         drawn = [s.points for s in frame.strokes]
         gaps += score.gaps(drawn, truth["masks"]["silhouette"])["gaps"]
         recalls.append(score.score(drawn, truth["mask"])["recall"])
-        lengths += [float(np.hypot(*np.diff(p, axis=0).T).sum()) for p in _outline(frame)]
+        lengths += [s.length_px for s in _outline(frame)]
     # Before the image-space join: 20 gaps, recall 0.948-0.986, outline strokes of median 11 px.
     assert gaps <= 8, gaps
     assert min(recalls) >= 0.955, recalls
